@@ -200,6 +200,64 @@ void ArtifactWriter::write_table(const std::string& path, const std::vector<std:
 
 namespace {
 
+// The dataset's parent group (created) and its own name.
+std::pair<std::string, std::string> split_dataset_path(const std::string& writer_path, const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  if (name.empty()) throw std::invalid_argument(writer_path + ": dataset path '" + path + "' has no name");
+  return {slash == std::string::npos ? std::string("/") : path.substr(0, slash), name};
+}
+
+std::uint64_t element_count(const std::vector<std::uint64_t>& dims) {
+  std::uint64_t n = 1;
+  for (const std::uint64_t d : dims) n *= d;
+  return n;
+}
+
+template <typename T, typename Write>
+void write_dataset(const std::string& writer_path, hid_t file, const std::string& path,
+                   const std::vector<std::uint64_t>& dims, const std::vector<T>& data, Write write) {
+  if (element_count(dims) != data.size())
+    throw std::invalid_argument(writer_path + ": dataset " + path + ": shape and data size differ");
+  const auto [parent, name] = split_dataset_path(writer_path, path);
+  on_file(writer_path, [&] {
+    const hdf5::Id group = hdf5::open_or_create_group(file, parent);
+    const std::vector<hsize_t> shape(dims.begin(), dims.end());
+    write(group.get(), name, shape, data.data());
+  });
+}
+
+}  // namespace
+
+void ArtifactWriter::write_doubles(const std::string& path, const std::vector<std::uint64_t>& dims,
+                                   const std::vector<double>& data, const std::string& units) {
+  write_dataset(path_, file(), path, dims, data, [&](hid_t g, const std::string& n, const auto& shape, const double* d) {
+    hdf5::write_doubles(g, n, shape, d, units);
+  });
+}
+
+void ArtifactWriter::write_int32s(const std::string& path, const std::vector<std::uint64_t>& dims,
+                                  const std::vector<std::int32_t>& data, const std::string& units) {
+  write_dataset(path_, file(), path, dims, data,
+                [&](hid_t g, const std::string& n, const auto& shape, const std::int32_t* d) {
+                  hdf5::write_int32s(g, n, shape, d, units);
+                });
+}
+
+void ArtifactWriter::write_uint8s(const std::string& path, const std::vector<std::uint64_t>& dims,
+                                  const std::vector<std::uint8_t>& data, const std::string& units) {
+  write_dataset(path_, file(), path, dims, data,
+                [&](hid_t g, const std::string& n, const auto& shape, const std::uint8_t* d) {
+                  hdf5::write_uint8s(g, n, shape, d, units);
+                });
+}
+
+void ArtifactWriter::create_group(const std::string& path) {
+  on_file(path_, [&] { (void)hdf5::open_or_create_group(file(), path); });
+}
+
+namespace {
+
 template <typename T>
 void set_attribute_on(const std::string& file_path, hid_t file, const std::string& object_path,
                       const std::string& name, const T& value) {
@@ -434,6 +492,36 @@ StateLabel read_state_label(const std::string& path, const std::string& group) {
       in.refuse("attribute stage of " + group + " is missing: not a specimen state");
     return StateLabel{hdf5::read_string_attribute(in.group(), "stage"), in.attribute("confining_pressure")};
   });
+}
+
+bool has_attribute(const std::string& path, const std::string& group, const std::string& name) {
+  return reading(path, [&] {
+    StateReader in(path, group);
+    return check(H5Aexists(in.group(), name.c_str()), "look up attribute " + name) > 0;
+  });
+}
+
+namespace {
+
+// The attribute `name` of `group`, read by `read`, refused by name if absent.
+template <typename Read>
+auto read_group_attribute(const std::string& path, const std::string& group, const std::string& name, Read read) {
+  return reading(path, [&] {
+    StateReader in(path, group);
+    if (check(H5Aexists(in.group(), name.c_str()), "look up attribute " + name) <= 0)
+      in.refuse("attribute " + name + " of group " + group + " is missing");
+    return read(in.group());
+  });
+}
+
+}  // namespace
+
+double read_double_attribute(const std::string& path, const std::string& group, const std::string& name) {
+  return read_group_attribute(path, group, name, [&](hid_t g) { return hdf5::read_double_attribute(g, name); });
+}
+
+std::string read_string_attribute(const std::string& path, const std::string& group, const std::string& name) {
+  return read_group_attribute(path, group, name, [&](hid_t g) { return hdf5::read_string_attribute(g, name); });
 }
 
 std::vector<std::string> list_groups(const std::string& path, const std::string& parent) {

@@ -76,6 +76,18 @@ class ArtifactWriter {
   void write_table(const std::string& path, const std::vector<std::string>& columns,
                    const std::vector<std::vector<double>>& rows, const std::vector<std::string>& units);
 
+  // One dataset at `path` (e.g. /states/peak/particles/coordination), its
+  // parent groups created if absent, with a "units" attribute. `dims`
+  // multiply to data.size().
+  void write_doubles(const std::string& path, const std::vector<std::uint64_t>& dims,
+                     const std::vector<double>& data, const std::string& units);
+  void write_int32s(const std::string& path, const std::vector<std::uint64_t>& dims,
+                    const std::vector<std::int32_t>& data, const std::string& units);
+  void write_uint8s(const std::string& path, const std::vector<std::uint64_t>& dims,
+                    const std::vector<std::uint8_t>& data, const std::string& units);
+  // An empty group (e.g. one to hang attributes on), parents included.
+  void create_group(const std::string& path);
+
   // An attribute on an existing group or dataset, replacing one of that name.
   void set_attribute(const std::string& object_path, const std::string& name, double value);
   void set_attribute(const std::string& object_path, const std::string& name, std::int64_t value);
@@ -117,6 +129,13 @@ struct StateLabel {
   double confining_pressure = 0.0;  // Pa
 };
 StateLabel read_state_label(const std::string& path, const std::string& group = "/");
+
+// Attributes of a group of an artifact ("/" for the root), for readers
+// such as triax-fit that take only a few numbers from a file. InputError
+// naming the file, the group and the attribute when one is missing.
+bool has_attribute(const std::string& path, const std::string& group, const std::string& name);
+double read_double_attribute(const std::string& path, const std::string& group, const std::string& name);
+std::string read_string_attribute(const std::string& path, const std::string& group, const std::string& name);
 
 // The names of the groups directly below `parent` (e.g. "/states"), in
 // HDF5's name order (lexicographic: "100000" before "20000"). InputError if

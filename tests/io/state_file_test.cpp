@@ -389,5 +389,41 @@ TEST_F(StateFileTest, PublicTableAloneIsReadWithDefaults) {
   EXPECT_NO_THROW(dem::System{back});
 }
 
+TEST_F(StateFileTest, DatasetsAndAttributesRoundTrip) {
+  const std::string path = file("datasets.h5");
+  {
+    ArtifactWriter writer(path, kProvenance);
+    writer.write_doubles("/a/b/values", {2, 3}, {1, 2, 3, 4, 5, 6}, "Pa");
+    writer.write_int32s("/a/count", {3}, {7, -1, 9}, "1");
+    writer.write_uint8s("/flags", {2}, {0, 1}, "1");
+    writer.create_group("/empty/group");
+    writer.set_attribute("/a", "ratio", 0.25);
+    writer.set_attribute("/a", "label", "peak");
+    EXPECT_THROW(writer.write_doubles("/a/bad", {2, 2}, {1, 2, 3}, "m"), std::invalid_argument);
+    writer.commit();
+  }
+  EXPECT_DOUBLE_EQ(read_double_attribute(path, "/a", "ratio"), 0.25);
+  EXPECT_EQ(read_string_attribute(path, "/a", "label"), "peak");
+  EXPECT_TRUE(has_attribute(path, "/a", "ratio"));
+  EXPECT_FALSE(has_attribute(path, "/a", "nothing"));
+  EXPECT_NE(error_of([&] { read_double_attribute(path, "/a", "nothing"); }).find("attribute nothing of group /a is missing"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { read_double_attribute(path, "/nowhere", "ratio"); }).find("/nowhere"), std::string::npos);
+
+  const hdf5::Id f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  const hdf5::Id values(H5Dopen2(f.get(), "/a/b/values", H5P_DEFAULT), H5Dclose);
+  EXPECT_EQ(hdf5::dataset_shape(values.get()), (std::vector<hsize_t>{2, 3}));
+  std::vector<double> v(6);
+  hdf5::read_all(values.get(), H5T_NATIVE_DOUBLE, v.data());
+  EXPECT_EQ(v, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(hdf5::read_string_attribute(values.get(), "units"), "Pa");
+  const hdf5::Id count(H5Dopen2(f.get(), "/a/count", H5P_DEFAULT), H5Dclose);
+  std::vector<std::int32_t> c(3);
+  hdf5::read_all(count.get(), H5T_NATIVE_INT32, c.data());
+  EXPECT_EQ(c, (std::vector<std::int32_t>{7, -1, 9}));
+  EXPECT_TRUE(hdf5::exists(f.get(), "/empty/group"));
+  EXPECT_TRUE(hdf5::exists(f.get(), "/flags"));
+}
+
 }  // namespace
 }  // namespace triax::io
