@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "dem/linear_contact.hpp"
+#include "dem/contact_visitors.hpp"
 
 namespace triax::analysis {
 
@@ -34,33 +34,20 @@ SubnetworkStress subnetwork_stress(const dem::System& system) {
   SubnetworkStress out;
   for (auto& m : out.stress) m.setZero();
   const dem::ParticleSet& ps = system.particles();
-  const dem::ContactList& c = system.contacts();
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const dem::Pair pr = c.pairs()[k];
-    const dem::Vec3 branch = ps.position[pr.j] - ps.position[pr.i];
-    const double dist = branch.norm();
-    const double overlap = ps.radius[pr.i] + ps.radius[pr.j] - dist;
-    if (overlap <= 0.0) continue;
-    // The force on j, exactly as dem::contact_stress evaluates it.
-    const double kn = dem::series_stiffness(system.stiffness(pr.i), system.stiffness(pr.j));
-    const dem::Vec3 f = kn * overlap * (branch / dist) + c.shear_force[k];
-    const int kind = static_cast<int>(ball_ball_subnetwork(ps.fraction[pr.i], ps.fraction[pr.j]));
-    out.stress[kind] += f * branch.transpose();
+  dem::for_each_touching_pair(system, [&](const dem::TouchingPair& t) {
+    const int kind = static_cast<int>(ball_ball_subnetwork(ps.fraction[t.pair.i], ps.fraction[t.pair.j]));
+    out.stress[kind] += dem::contact_force(system, t) * t.branch.transpose();
     ++out.contacts[kind];
-  }
-  const dem::Walls& walls = system.walls();
+  });
   const int w_kind = static_cast<int>(Subnetwork::walls);
-  for (std::size_t p = 0; p < ps.size(); ++p)
-    for (int w = 0; w < dem::kWallCount; ++w) {
-      const int a = dem::wall_axis(w);
-      const double overlap = ps.radius[p] - dem::wall_inward_sign(w) * (ps.position[p][a] - walls.position[w]);
-      if (overlap <= 0.0) continue;
-      // Normal force times the branch from the centre to the foot on the
-      // wall plane (smooth walls: no tangential force).
-      out.stress[w_kind](a, a) += system.wall_contact_stiffness(p) * overlap * (ps.radius[p] - overlap);
-      ++out.contacts[w_kind];
-    }
-  const double volume = walls.volume();
+  dem::for_each_wall_contact(system, [&](std::size_t p, int w, double overlap) {
+    // Normal force times the branch from the centre to the foot on the
+    // wall plane (smooth walls: no tangential force).
+    const int a = dem::wall_axis(w);
+    out.stress[w_kind](a, a) += system.wall_contact_stiffness(p) * overlap * (ps.radius[p] - overlap);
+    ++out.contacts[w_kind];
+  });
+  const double volume = system.walls().volume();
   for (auto& m : out.stress) m /= volume;
   return out;
 }

@@ -3,46 +3,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "dem/contact_visitors.hpp"
 #include "dem/linear_contact.hpp"
 
 namespace triax::dem {
-namespace {
-
-// Visit every ball-wall contact touching now: (particle, wall, overlap).
-template <class F>
-void for_each_wall_contact(const System& system, F&& visit) {
-  const ParticleSet& ps = system.particles();
-  const Walls& walls = system.walls();
-  for (std::size_t p = 0; p < ps.size(); ++p)
-    for (int w = 0; w < kWallCount; ++w) {
-      const double overlap =
-          ps.radius[p] - wall_inward_sign(w) * (ps.position[p][wall_axis(w)] - walls.position[w]);
-      if (overlap > 0.0) visit(p, w, overlap);
-    }
-}
-
-// Ball-ball contact force on j now: kn delta n plus the stored shear force.
-Vec3 pair_force(const System& system, std::size_t k, Vec3* branch_out) {
-  const Pair pr = system.contacts().pairs()[k];
-  const ParticleSet& ps = system.particles();
-  const Vec3 branch = ps.position[pr.j] - ps.position[pr.i];
-  if (branch_out) *branch_out = branch;
-  const double dist = branch.norm();
-  const double overlap = ps.radius[pr.i] + ps.radius[pr.j] - dist;
-  if (overlap <= 0.0) return Vec3::Zero();
-  const double kn = series_stiffness(system.stiffness(pr.i), system.stiffness(pr.j));
-  return kn * overlap * (branch / dist) + system.contacts().shear_force[k];
-}
-
-}  // namespace
 
 ContactStress contact_stress(const System& system) {
   ContactStress s;
-  for (std::size_t k = 0; k < system.contacts().size(); ++k) {
-    Vec3 branch;
-    const Vec3 f = pair_force(system, k, &branch);
-    s.ball_ball += f * branch.transpose();
-  }
+  for_each_touching_pair(system, [&](const TouchingPair& t) { s.ball_ball += contact_force(system, t) * t.branch.transpose(); });
   for_each_wall_contact(system, [&](std::size_t p, int w, double overlap) {
     // The contact point is the foot of the perpendicular on the wall plane,
     // which makes the full tensor the walls' boundary integral at rest.
@@ -79,12 +47,10 @@ double unbalanced_force_ratio(const System& system) {
   for (const Vec3& f : system.force()) unbalanced += f.norm();
   double contact = 0.0;
   std::size_t contacts = 0;
-  for (std::size_t k = 0; k < system.contacts().size(); ++k) {
-    const Vec3 f = pair_force(system, k, nullptr);
-    if (f == Vec3::Zero()) continue;
-    contact += f.norm();
+  for_each_touching_pair(system, [&](const TouchingPair& t) {
+    contact += contact_force(system, t).norm();
     ++contacts;
-  }
+  });
   for_each_wall_contact(system, [&](std::size_t p, int, double overlap) {
     contact += system.wall_contact_stiffness(p) * overlap;
     ++contacts;
@@ -100,15 +66,11 @@ Energy energy(const System& system) {
     e.kinetic_translation += 0.5 * system.mass(p) * ps.velocity[p].squaredNorm();
     e.kinetic_rotation += 0.5 * system.inertia(p) * ps.angular_velocity[p].squaredNorm();
   }
-  const ContactList& c = system.contacts();
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const Pair pr = c.pairs()[k];
-    const double overlap = ps.radius[pr.i] + ps.radius[pr.j] - (ps.position[pr.j] - ps.position[pr.i]).norm();
-    if (overlap <= 0.0) continue;
-    const double kn = series_stiffness(system.stiffness(pr.i), system.stiffness(pr.j));
-    e.elastic_normal += 0.5 * kn * overlap * overlap;
-    e.elastic_tangential += 0.5 * c.shear_force[k].squaredNorm() / kn;  // ks = kn
-  }
+  for_each_touching_pair(system, [&](const TouchingPair& t) {
+    const double kn = series_stiffness(system.stiffness(t.pair.i), system.stiffness(t.pair.j));
+    e.elastic_normal += 0.5 * kn * t.overlap * t.overlap;
+    e.elastic_tangential += 0.5 * system.contacts().shear_force[t.k].squaredNorm() / kn;  // ks = kn
+  });
   for_each_wall_contact(system, [&](std::size_t p, int, double overlap) {
     e.elastic_normal += 0.5 * system.wall_contact_stiffness(p) * overlap * overlap;
   });
@@ -118,15 +80,10 @@ Energy energy(const System& system) {
 std::vector<std::int32_t> coordination_numbers(const System& system) {
   const ParticleSet& ps = system.particles();
   std::vector<std::int32_t> z(ps.size(), 0);
-  const ContactList& c = system.contacts();
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const Pair pr = c.pairs()[k];
-    const double rsum = ps.radius[pr.i] + ps.radius[pr.j];
-    if ((ps.position[pr.j] - ps.position[pr.i]).squaredNorm() < rsum * rsum) {
-      ++z[pr.i];
-      ++z[pr.j];
-    }
-  }
+  for_each_touching_pair(system, [&](const TouchingPair& t) {
+    ++z[t.pair.i];
+    ++z[t.pair.j];
+  });
   for_each_wall_contact(system, [&](std::size_t p, int, double) { ++z[p]; });
   return z;
 }
