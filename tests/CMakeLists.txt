@@ -21,7 +21,9 @@ triax_test(dem_test
 
 set(TRIAX_TEST_LIBS triax_analysis)
 triax_test(analysis_test
+  analysis/lattice_test.cpp
   analysis/rattlers_test.cpp
+  analysis/subnetworks_test.cpp
 )
 
 set(TRIAX_TEST_LIBS triax_io)

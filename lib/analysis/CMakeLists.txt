@@ -1,7 +1,8 @@
 # lib/analysis: read-only measurements of engine states (rattlers, void
-# ratios, later fabric and sub-networks).
+# ratios, coordination, sub-network stresses): what triax-micro reports.
 add_library(triax_analysis
   rattlers.cpp
+  state_analysis.cpp
   subnetworks.cpp
 )
 target_include_directories(triax_analysis PUBLIC ${CMAKE_SOURCE_DIR}/lib)
