@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dem/input_error.hpp"
+#include "io/text_file.hpp"
 
 namespace triax::io {
 namespace {
@@ -81,20 +82,14 @@ dem::ParticleSet read_sphere_csv(const std::string& path) {
 }
 
 void write_sphere_csv(const std::string& path, const dem::ParticleSet& ps) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    out << "x,y,z,r,fraction\n";
-    char buffer[160];
-    for (std::size_t p = 0; p < ps.size(); ++p) {
-      std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%d\n", ps.position[p][0],
-                    ps.position[p][1], ps.position[p][2], ps.radius[p], static_cast<int>(ps.fraction[p]));
-      out << buffer;
-    }
-    if (!out) throw std::runtime_error(path + ": write failed");
+  std::string text = "x,y,z,r,fraction\n";
+  char buffer[160];
+  for (std::size_t p = 0; p < ps.size(); ++p) {
+    std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%d\n", ps.position[p][0], ps.position[p][1],
+                  ps.position[p][2], ps.radius[p], static_cast<int>(ps.fraction[p]));
+    text += buffer;
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": rename failed");
+  write_text_atomically(path, text);
 }
 
 }  // namespace triax::io

@@ -13,6 +13,7 @@
 #include "dem/input_error.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/content_hash.hpp"
+#include "io/text_file.hpp"
 
 #ifndef TRIAX_VERSION
 #error "TRIAX_VERSION (git describe) must be defined by the build: lib/io/CMakeLists.txt"
@@ -84,26 +85,7 @@ void write_run_record(const std::string& out_path, const RunFacts& facts) {
   yaml << YAML::Key << "density_scale" << YAML::Value << facts.density_scale;
   yaml << YAML::EndMap;
 
-  // Temporary name and rename, like the artifact: a reader never sees half a record.
-  const std::string path = run_record_path_for(out_path);
-  const std::string temp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << yaml.c_str() << '\n';
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw std::runtime_error(path + ": cannot write the run record (" + temp + ")");
-    }
-  }
-  std::error_code error;
-  fs::rename(temp, path, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw std::runtime_error(path + ": cannot move " + temp + " into place: " + error.message());
-  }
+  write_text_atomically(run_record_path_for(out_path), std::string(yaml.c_str()) + "\n");
 }
 
 void check_resume(const std::string& checkpoint_path, const Provenance& now) {
