@@ -1,7 +1,9 @@
 # Libraries, in dependency order: dem (engine) <- analysis <- protocols <- io
-# <- stage (the glue every stage executable calls).
+# <- fit (the failure-criterion fits) <- stage (the glue every stage
+# executable calls).
 add_subdirectory(dem)
 add_subdirectory(analysis)
 add_subdirectory(protocols)
 add_subdirectory(io)
+add_subdirectory(fit)
 add_subdirectory(stage)

@@ -34,9 +34,20 @@ triax_test(io_test
   io/run_loop_test.cpp
 )
 
+set(TRIAX_TEST_LIBS triax_fit Eigen3::Eigen)
+triax_test(fit_test
+  fit/covariance_test.cpp
+  fit/criteria_test.cpp
+  fit/degenerate_data_test.cpp
+  fit/eq10_fit_test.cpp
+  fit/eq9_fit_test.cpp
+  fit/peaks_test.cpp
+)
+
 set(TRIAX_TEST_LIBS triax_stage)
 triax_test(stage_test
   stages/consolidate_test.cpp
+  stages/fit_stage_test.cpp
   stages/pack_test.cpp
   stages/shear_test.cpp
   stages/stage_options_test.cpp

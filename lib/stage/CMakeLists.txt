@@ -2,9 +2,10 @@
 # config, run the protocol with progress and checkpoints, write the artifact.
 add_library(triax_stage
   consolidate_stage.cpp
+  fit_stage.cpp
   pack_stage.cpp
   shear_stage.cpp
   stage_options.cpp
 )
 target_include_directories(triax_stage PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(triax_stage PUBLIC triax_io triax_protocols triax_analysis)
+target_link_libraries(triax_stage PUBLIC triax_io triax_protocols triax_analysis triax_fit)

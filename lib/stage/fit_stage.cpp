@@ -1,0 +1,62 @@
+#include "stage/fit_stage.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "dem/input_error.hpp"
+#include "fit/failure_criteria.hpp"
+#include "fit/fit_artifact.hpp"
+#include "fit/fit_text.hpp"
+#include "fit/peaks.hpp"
+#include "io/program.hpp"
+#include "io/stage_run.hpp"
+#include "io/state_file.hpp"
+#include "io/text_file.hpp"
+
+namespace triax::stage {
+namespace {
+
+constexpr const char* kProgram = "triax-fit";
+
+}  // namespace
+
+std::string fit_yaml_path_for(const std::string& out_path) { return io::sibling_path(out_path, ".yaml"); }
+
+int run_fit_stage(const StageOptions& options) {
+  io::use_threads(options.threads);  // nothing here is parallel; accepted as every stage does
+  io::Config config = io::load_config(options.config_path, options.sets);
+  fit::FitSettings settings;
+  settings.fines_content_tolerance =
+      config.get_double("fit.fines_content_tolerance", 0.01, io::Range{0.0, 0.5, true, false});
+  settings.require_eq10 = config.get_bool("fit.require_eq10", false);
+  // One preset configures every stage: material and numerics belong to
+  // the simulation stages, which check them.
+  std::vector<std::string> others = other_sections({"fit"});
+  others.insert(others.end(), {"material", "numerics"});
+  config.require_all_used(others);
+  if (options.inputs.empty())
+    throw InputError("--in: triax-fit needs at least one input (shear artifacts or CSVs of peaks)");
+  io::check_output_path(options.out, "the fitted criteria (HDF5)");
+
+  std::vector<fit::Peak> peaks;
+  for (std::size_t k = 0; k < options.inputs.size(); ++k) {
+    std::vector<fit::Peak> more = fit::read_peaks(options.inputs[k], k);
+    peaks.insert(peaks.end(), more.begin(), more.end());
+  }
+  const fit::FailureCriteriaFit result = fit::fit_failure_criteria(std::move(peaks), settings);
+  if (!result.eq10) std::cerr << kProgram << ": warning: " << result.eq10_skipped << "; only Eq. 9 is fitted\n";
+
+  const std::string yaml_path = fit_yaml_path_for(options.out);
+  io::ArtifactWriter writer(options.out, io::make_provenance(kProgram, config, options.inputs));
+  fit::write_fit_artifact(writer, result);
+  writer.commit();
+  io::write_text_atomically(yaml_path, fit::fit_yaml(result));
+
+  std::printf("%s: wrote %s and %s: %zu peaks from %zu input%s, %zu fines content%s\n", kProgram,
+              options.out.c_str(), yaml_path.c_str(), result.peaks.size(), options.inputs.size(),
+              options.inputs.size() == 1 ? "" : "s", result.eq9.size(), result.eq9.size() == 1 ? "" : "s");
+  std::fputs(fit::fit_summary(result).c_str(), stdout);
+  return 0;
+}
+
+}  // namespace triax::stage

@@ -1,0 +1,167 @@
+// triax-fit end to end: a CSV of the study's grid and hand-made shear
+// artifacts in, fit.h5 and fit.yaml out (the documented shape), the same
+// bytes twice, and the keys and inputs it refuses.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "../fit/synthetic_peaks.hpp"
+#include "../io/test_support.hpp"
+#include "dem/input_error.hpp"
+#include "io/program.hpp"
+#include "io/state_file.hpp"
+#include "stage/fit_stage.hpp"
+
+namespace triax {
+namespace {
+
+using io::testing::error_of;
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class FitStage : public io::testing::FreshDirTest {
+ protected:
+  std::string study_csv(double noise = 0.0) {
+    const std::string path = file("peaks.csv");
+    fit::testing::write_peaks_csv(path, fit::testing::study_peaks(fit::testing::kPublishedEq10, noise, 3));
+    return path;
+  }
+  stage::StageOptions options(const std::vector<std::string>& inputs, const std::string& out) {
+    stage::StageOptions o;
+    o.inputs = inputs;
+    o.out = file(out);
+    o.quiet = true;
+    return o;
+  }
+  std::string shear_artifact(const std::string& name, double fines, double pressure_kpa, double peak,
+                             const std::string& stage = "shear") {
+    return fit::testing::write_shear_artifact(file(name), fines, pressure_kpa, peak, stage);
+  }
+};
+
+void expect_estimate(const YAML::Node& node, const char* name) {
+  ASSERT_TRUE(node[name].IsMap()) << name;
+  EXPECT_TRUE(std::isfinite(node[name]["value"].as<double>())) << name;
+  EXPECT_GE(node[name]["stderr"].as<double>(), 0.0) << name;
+}
+
+TEST_F(FitStage, CsvGivesFitH5AndFitYamlInTheDocumentedShape) {
+  const stage::StageOptions o = options({study_csv(0.01)}, "fit.h5");
+  ASSERT_EQ(stage::run_fit_stage(o), 0);
+  ASSERT_TRUE(std::filesystem::exists(o.out));
+  ASSERT_EQ(stage::fit_yaml_path_for(o.out), file("fit.yaml"));
+  const YAML::Node yaml = YAML::LoadFile(file("fit.yaml"));
+
+  const YAML::Node eq10 = yaml["eq10"];
+  ASSERT_TRUE(eq10.IsMap());
+  for (const char* name : {"A", "a_f_kpa", "b_f_kpa", "c_f", "eta_f"}) expect_estimate(eq10, name);
+  EXPECT_NEAR(eq10["A"]["value"].as<double>(), -0.274, 0.05);
+  EXPECT_NEAR(eq10["b_f_kpa"]["value"].as<double>(), 247, 50);
+  EXPECT_GT(eq10["r2"].as<double>(), 0.95);
+  EXPECT_EQ(eq10["points"].as<int>(), 70);
+  EXPECT_EQ(eq10["residuals"].size(), 70u);
+
+  const YAML::Node eq9 = yaml["eq9"];
+  ASSERT_TRUE(eq9.IsSequence());
+  ASSERT_EQ(eq9.size(), 7u);
+  for (std::size_t k = 0; k < eq9.size(); ++k) {
+    EXPECT_NEAR(eq9[k]["fines_content"].as<double>(), fit::testing::kStudyFines[k], 1e-12);
+    for (const char* name : {"A1", "p1_kpa", "eta0"}) expect_estimate(eq9[k], name);
+    EXPECT_LE(eq9[k]["r2"].as<double>(), 1.0);
+    EXPECT_EQ(eq9[k]["points"].as<int>(), 10);
+  }
+  EXPECT_TRUE(yaml["trends"]["p1_decreasing"].IsScalar());
+  EXPECT_LT(yaml["trends"]["p1_slope_kpa"].as<double>(), 0.0);  // a_f = -591
+  EXPECT_GT(yaml["trends"]["eta0_slope"].as<double>(), 0.0);    // c_f = 1.04
+
+  // fit.h5 holds the same numbers (full precision; YAML has 10 digits).
+  EXPECT_EQ(io::read_string_attribute(o.out, "/", "stage"), "fit");
+  EXPECT_EQ(io::read_string_attribute(o.out, "/", "program"), "triax-fit");
+  EXPECT_NEAR(io::read_double_attribute(o.out, "/eq10", "A"), eq10["A"]["value"].as<double>(), 1e-9);
+  EXPECT_NEAR(io::read_double_attribute(o.out, "/eq10", "A_stderr"), eq10["A"]["stderr"].as<double>(), 1e-12);
+  EXPECT_NEAR(io::read_double_attribute(o.out, "/eq9/6", "p1_kpa"), eq9[6]["p1_kpa"]["value"].as<double>(), 1e-6);
+  EXPECT_EQ(io::list_groups(o.out, "/eq9").size(), 7u);
+}
+
+TEST_F(FitStage, TwoRunsGiveTheSameBytes) {
+  const std::string csv = study_csv(0.01);
+  std::filesystem::create_directories(dir_ / "a");
+  std::filesystem::create_directories(dir_ / "b");
+  ASSERT_EQ(stage::run_fit_stage(options({csv}, "a/fit.h5")), 0);
+  ASSERT_EQ(stage::run_fit_stage(options({csv}, "b/fit.h5")), 0);
+  EXPECT_EQ(bytes_of(file("a/fit.h5")), bytes_of(file("b/fit.h5")));
+  EXPECT_EQ(bytes_of(file("a/fit.yaml")), bytes_of(file("b/fit.yaml")));
+  EXPECT_FALSE(bytes_of(file("a/fit.yaml")).empty());
+}
+
+TEST_F(FitStage, ShearArtifactsGroupByMeasuredFinesContent) {
+  // Two nominal fines contents, measured slightly off (whole particles), at
+  // four pressures each; peaks from the published Eq. 10.
+  std::vector<std::string> inputs;
+  int k = 0;
+  for (const double nominal : {0.0, 0.2})
+    for (const double p : {20.0, 100.0, 300.0, 1000.0}) {
+      const double f = nominal == 0.0 ? 0.0 : nominal + (k % 2 ? 0.0013 : -0.0013);
+      const double eta = fit::Eq10::stress_ratio(fit::testing::kPublishedEq10.data(), f, p);
+      inputs.push_back(shear_artifact("shear_" + std::to_string(k++) + ".h5", f, p, eta));
+    }
+  const stage::StageOptions o = options(inputs, "fit.out");  // no .h5: fit.out.yaml beside it
+  ASSERT_EQ(stage::run_fit_stage(o), 0);
+  const YAML::Node yaml = YAML::LoadFile(file("fit.out.yaml"));
+  ASSERT_EQ(yaml["eq9"].size(), 2u);
+  EXPECT_NEAR(yaml["eq9"][1]["fines_content"].as<double>(), 0.2, 1e-12);
+  EXPECT_EQ(yaml["eq9"][1]["points"].as<int>(), 4);
+  EXPECT_NEAR(yaml["eq10"]["A"]["value"].as<double>(), -0.274, 1e-6);
+  EXPECT_NEAR(io::read_double_attribute(o.out, "/eq9/1", "fines_content"), 0.2, 1e-12);
+}
+
+TEST_F(FitStage, OneFinesContentFitsEq9AndSkipsEq10UnlessRequired) {
+  const std::string path = file("one.csv");
+  fit::testing::write_peaks_csv(path, fit::testing::synthetic_peaks<fit::Eq10>(
+                                          fit::testing::kPublishedEq10, {0.1}, fit::testing::kStudyPressuresKpa));
+  stage::StageOptions o = options({path}, "fit.h5");
+  ASSERT_EQ(stage::run_fit_stage(o), 0);
+  const YAML::Node yaml = YAML::LoadFile(file("fit.yaml"));
+  EXPECT_TRUE(yaml["eq10"].IsNull());
+  EXPECT_NE(yaml["eq10_skipped"].as<std::string>().find("2 or more fines contents"), std::string::npos);
+  EXPECT_EQ(yaml["eq9"].size(), 1u);
+  EXPECT_EQ(io::read_double_attribute(o.out, "/", "eq10_fitted"), 0.0);
+
+  o.sets = {"fit.require_eq10=true"};
+  o.out = file("required.h5");
+  EXPECT_NE(error_of([&] { stage::run_fit_stage(o); }).find("fit.require_eq10 is true"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(o.out));
+}
+
+TEST_F(FitStage, RefusesUnknownKeysBadValuesAndOtherArtifacts) {
+  const std::string csv = study_csv();
+  stage::StageOptions o = options({csv}, "fit.h5");
+  o.sets = {"fit.fines_tolerance=0.02"};
+  EXPECT_NE(error_of([&] { stage::run_fit_stage(o); }).find("fit.fines_tolerance"), std::string::npos);
+  o.sets = {"fit.fines_content_tolerance=0.5"};
+  EXPECT_NE(error_of([&] { stage::run_fit_stage(o); }).find("[0, 0.5)"), std::string::npos);
+  // A preset's simulation sections are left to the simulation stages.
+  o.sets = {"material.friction=0.3", "shear.strain_rate_per_s=1"};
+  EXPECT_EQ(stage::run_fit_stage(o), 0);
+
+  const std::string pack = shear_artifact("pack.h5", 0.05, 10, 1.0, "pack");
+  o = options({csv, pack}, "fit2.h5");
+  EXPECT_NE(error_of([&] { stage::run_fit_stage(o); }).find(pack + ": a \"pack\" artifact"), std::string::npos);
+  // Bad input is exit status 2 through the program wrapper.
+  EXPECT_EQ(io::run_program("triax-fit", [&] { return stage::run_fit_stage(o); }), 2);
+  EXPECT_FALSE(std::filesystem::exists(o.out));
+  o = options({csv}, "no_such_dir/fit.h5");
+  EXPECT_NE(error_of([&] { stage::run_fit_stage(o); }).find("does not exist"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace triax
