@@ -19,7 +19,8 @@ triax_test(dem_test
   dem/input_validation_test.cpp
 )
 
-set(TRIAX_TEST_LIBS triax_analysis)
+# The analysis tests use the protocols to make packings.
+set(TRIAX_TEST_LIBS triax_protocols)
 triax_test(analysis_test
   analysis/lattice_test.cpp
   analysis/rattlers_test.cpp
@@ -30,6 +31,7 @@ set(TRIAX_TEST_LIBS triax_io)
 triax_test(io_test
   io/config_test.cpp
   io/state_file_test.cpp
+  io/text_file_test.cpp
   io/checkpoint_file_test.cpp
   io/run_loop_test.cpp
 )
@@ -47,6 +49,7 @@ triax_test(fit_test
 set(TRIAX_TEST_LIBS triax_stage)
 triax_test(stage_test
   stages/consolidate_test.cpp
+  stages/micro_stage_test.cpp
   stages/fit_stage_test.cpp
   stages/pack_test.cpp
   stages/shear_test.cpp

@@ -14,6 +14,7 @@ add_library(triax_io
   state_file.cpp
   stop_signal.cpp
   text_file.cpp
+  xdmf.cpp
 )
 target_include_directories(triax_io PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 # Only the HDF5 C API is used (DEPENDENCIES.md: the 1.10 C++ API cannot turn

@@ -282,6 +282,11 @@ void ArtifactWriter::set_attribute(const std::string& object_path, const std::st
   set_attribute_on(path_, file(), object_path, name, value);
 }
 
+void ArtifactWriter::set_attribute(const std::string& object_path, const std::string& name,
+                                   const std::vector<std::string>& values) {
+  set_attribute_on(path_, file(), object_path, name, values);
+}
+
 void ArtifactWriter::commit() {
   const hid_t id = file();
   file_ = -1;

@@ -92,6 +92,7 @@ class ArtifactWriter {
   void set_attribute(const std::string& object_path, const std::string& name, double value);
   void set_attribute(const std::string& object_path, const std::string& name, std::int64_t value);
   void set_attribute(const std::string& object_path, const std::string& name, const std::string& value);
+  void set_attribute(const std::string& object_path, const std::string& name, const std::vector<std::string>& values);
   void set_attribute(const std::string& object_path, const std::string& name, const char* value) {
     set_attribute(object_path, name, std::string(value));
   }

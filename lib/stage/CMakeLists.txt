@@ -2,6 +2,7 @@
 # config, run the protocol with progress and checkpoints, write the artifact.
 add_library(triax_stage
   consolidate_stage.cpp
+  micro_stage.cpp
   fit_stage.cpp
   pack_stage.cpp
   shear_stage.cpp

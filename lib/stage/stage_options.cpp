@@ -6,10 +6,11 @@
 
 namespace triax::stage {
 
-std::vector<std::string> other_sections(const std::vector<std::string>& own) {
+std::vector<std::string> other_sections(const std::vector<std::string>& own, bool reads_engine) {
   std::vector<std::string> out;
   for (const auto& s : kStageSections)
     if (std::find(own.begin(), own.end(), s) == own.end()) out.push_back(s);
+  if (!reads_engine) out.insert(out.end(), kEngineSections.begin(), kEngineSections.end());
   return out;
 }
 

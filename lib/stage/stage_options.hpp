@@ -27,8 +27,14 @@ struct StageOptions {
 // keys to them (io::Config::require_all_used).
 inline const std::vector<std::string> kStageSections = {"specimen", "pack", "consolidate", "shear", "micro", "fit", "report"};
 
-// kStageSections without the ones a stage reads itself.
-std::vector<std::string> other_sections(const std::vector<std::string>& own);
+// The engine's sections (material.*, numerics.*), read by the stages that
+// step a System; the analysis stages take the values stored in the states.
+inline const std::vector<std::string> kEngineSections = {"material", "numerics"};
+
+// kStageSections without the ones a stage reads itself; for a stage that
+// steps nothing (reads_engine false) the engine sections too, so that one
+// preset file can configure every stage.
+std::vector<std::string> other_sections(const std::vector<std::string>& own, bool reads_engine = true);
 
 // OUT.run.yaml for a finished stage run: the run facts that never go in the
 // hashed artifact (threads, seconds, steps of this process, rates).

@@ -1,42 +1,104 @@
-// Sub-network stresses of a random binary packing against a brute-force
-// evaluation over all particle pairs, and the closure of the four networks
-// on the total (PHYSICS.md, Sub-networks).
+// Sub-network stresses (PHYSICS.md, Sub-networks): one contact of each kind
+// by hand, a random binary packing against a brute-force evaluation over
+// all particle pairs, and the closure of the four networks on the total.
 #include <gtest/gtest.h>
 
 #include <map>
-#include <random>
 #include <utility>
 
 #include "analysis/state_analysis.hpp"
 #include "dem/linear_contact.hpp"
+#include "protocols/isotropic_compression.hpp"
+#include "protocols/specimen.hpp"
 
 namespace triax::analysis {
 namespace {
 
+using dem::Mat3;
 using dem::Vec3;
 
-// Coarse spheres on a jittered lattice with fines in its holes, stepped a
-// little with friction so that contacts carry shear history.
+// A binary packing (f_c = 0.3, size ratio 2: every kind of contact
+// occurs) compressed frictionless to 100 kPa, then sheared a little with
+// mu = 0.5 so that contacts carry stored tangential forces.
 dem::System binary_packing() {
-  const double r0 = 0.108e-3;
-  const int n = 5;
-  std::mt19937_64 rng(42);
-  const auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
-  dem::ParticleSet ps;
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) {
-        const Vec3 site = Vec3(x, y, z) * 1.96 * r0 + Vec3::Constant(r0);
-        ps.add(site + 0.03 * r0 * Vec3(u(), u(), u()), r0 * (1.0 + 0.04 * u()), dem::Fraction::coarse);
-        if (x < n - 1 && y < n - 1 && z < n - 1)
-          ps.add(site + Vec3::Constant(0.98 * r0) + 0.3 * r0 * Vec3(u(), u(), u()), 0.62 * r0, dem::Fraction::fine);
-      }
-  for (std::size_t p = 0; p < ps.size(); ++p) ps.velocity[p] = 0.02 * Vec3(u(), u(), u());
-  dem::Walls walls = dem::make_box_walls(Vec3::Constant(0.02 * r0), Vec3::Constant((n - 1) * 1.96 * r0 + 1.98 * r0));
-  for (int w = 4; w < 6; ++w) walls.velocity[w] = (w == 4 ? 1 : -1) * 0.01;  // shortening along z
-  dem::System system(ps, walls, dem::Material{}, dem::Numerics{});
-  system.run(300);
+  protocols::SpecimenSpec spec;
+  spec.fines_content = 0.3;
+  spec.size_ratio = 2.0;
+  spec.coarse_count = 40;
+  spec.seed = 3;
+  const protocols::PlacedSpecimen placed = protocols::place_random(spec);
+  dem::Material frictionless;
+  frictionless.friction = 0.0;
+  dem::System system(placed.particles, placed.walls, frictionless, dem::Numerics{});
+  protocols::CompressionSettings c;
+  c.target_stress = 100e3;
+  c.unbalanced_limit = 1e-2;
+  c.max_steps = 30000;
+  protocols::compress_isotropically(system, c);
+  system.set_friction(0.5);
+  system.walls().control[4].servo = system.walls().control[5].servo = false;
+  system.walls().velocity[4] = 0.01;
+  system.walls().velocity[5] = -0.01;
+  system.run(1000);
   return system;
+}
+
+double max_abs(const dem::Mat3& m) { return m.cwiseAbs().maxCoeff(); }
+
+TEST(Subnetworks, HandBuiltContactsGiveTheirOwnTensors) {
+  // One contact of each kind in a 1 mm box; expected sigma^k = f (x) d / V
+  // computed by hand from the linear law (kn = series k0 r_i, k0 r_j).
+  const double rc = 0.108e-3, rf = rc / 4, V = 1e-9;
+  const dem::Material m;  // k0 = 400 MPa, k_w = 1e7 N/m
+  const double k0 = m.stiffness_per_radius;
+  const double d1 = 2e-6, d2 = 1e-6, d3 = 3e-6, d4 = 1e-6;  // overlaps, m
+  const double L1 = rc + rf - d1, L2 = 2 * rf - d2, L3 = 2 * rc - d3;
+  const Vec3 n3 = Vec3(0, 1, 1).normalized();
+  dem::ParticleSet ps;
+  const Vec3 a(0.3e-3, 0.3e-3, 0.3e-3), c(0.7e-3, 0.3e-3, 0.3e-3), e(0.3e-3, 0.5e-3, 0.7e-3);
+  ps.add(a, rc, dem::Fraction::coarse);                     // 0
+  ps.add(a + Vec3(0, 0, L1), rf, dem::Fraction::fine);      // 1: CF with 0 along z
+  ps.add(c, rf, dem::Fraction::fine);                       // 2
+  ps.add(c + Vec3(L2, 0, 0), rf, dem::Fraction::fine);      // 3: FF with 2 along x
+  ps.add(e, rc, dem::Fraction::coarse);                     // 4
+  ps.add(e + L3 * n3, rc, dem::Fraction::coarse);           // 5: CC with 4 along (0, 1, 1)
+  ps.add(Vec3(rc - d4, 0.5e-3, 0.3e-3), rc, dem::Fraction::coarse);  // 6: on wall x-
+  dem::SystemState s;
+  s.particles = ps;
+  s.walls = dem::make_box_walls(Vec3::Zero(), Vec3::Constant(1e-3));
+  s.material = m;
+  const double fs = 1e-4;  // stored tangential force on 1, along x (normal to the z contact), N
+  s.history_pairs = {{0, 1}};
+  s.history_shear_force = {Vec3(fs, 0, 0)};
+  const dem::System system(s);
+
+  const SubnetworkStress sub = subnetwork_stress(system);
+  const auto series = [](double x, double y) { return x * y / (x + y); };
+  Mat3 cf = Mat3::Zero(), ff = Mat3::Zero(), cc = Mat3::Zero(), w = Mat3::Zero();
+  cf(2, 2) = series(k0 * rc, k0 * rf) * d1 * L1 / V;
+  cf(0, 2) = fs * L1 / V;  // f (x) d: the force's x with the branch's z
+  ff(0, 0) = series(k0 * rf, k0 * rf) * d2 * L2 / V;
+  cc = series(k0 * rc, k0 * rc) * d3 * L3 * n3 * n3.transpose() / V;
+  w(0, 0) = series(k0 * rc, m.wall_stiffness) * d4 * (rc - d4) / V;
+  const double tol = 1e-9 * max_abs(cf);
+  EXPECT_LT(max_abs(sub[Subnetwork::coarse_fine] - cf), tol);
+  EXPECT_LT(max_abs(sub[Subnetwork::fine_fine] - ff), tol);
+  EXPECT_LT(max_abs(sub[Subnetwork::coarse_coarse] - cc), tol);
+  EXPECT_LT(max_abs(sub[Subnetwork::walls] - w), tol);
+  for (int k = 0; k < kSubnetworkCount; ++k) EXPECT_EQ(sub.contacts[k], 1) << k;
+  const dem::ContactStress total = dem::contact_stress(system);
+  EXPECT_LT(max_abs(sub.total() - total.total), 1e-12 * max_abs(total.total));
+
+  // Both q forms by hand for FF (only sigma_xx = a): von Mises sqrt(3/2 s:s) = a,
+  // axial deviator 0 - a / 2; eta^k divides by the whole specimen's p.
+  const double p = total.total.trace() / 3.0;
+  const auto ratios = subnetwork_stress_ratios(sub, p);
+  const auto& eta_ff = ratios[static_cast<int>(Subnetwork::fine_fine)];
+  EXPECT_NEAR(eta_ff.von_mises, ff(0, 0) / p, 1e-9 * ff(0, 0) / p);
+  EXPECT_NEAR(eta_ff.axial, -0.5 * ff(0, 0) / p, 1e-9 * ff(0, 0) / p);
+  double axial_sum = 0.0;
+  for (const auto& r : ratios) axial_sum += r.axial;
+  EXPECT_NEAR(axial_sum, dem::invariants(total.total).stress_ratio, 1e-12);
 }
 
 TEST(Subnetworks, MatchBruteForceOverAllPairsAndCloseOnTheTotal) {
@@ -76,9 +138,10 @@ TEST(Subnetworks, MatchBruteForceOverAllPairsAndCloseOnTheTotal) {
     }
   for (auto& m : expected) m /= w.volume();
 
-  ASSERT_GT(count[0], 0);
-  ASSERT_GT(count[1], 0);
-  ASSERT_GT(count[3], 0);
+  for (int k = 0; k < kSubnetworkCount; ++k) ASSERT_GT(count[k], 0) << k;
+  bool sheared = false;
+  for (const Vec3& f : system.contacts().shear_force) sheared |= f.norm() > 0;
+  ASSERT_TRUE(sheared);
   double scale = 0;
   for (const auto& m : expected) scale = std::max(scale, m.cwiseAbs().maxCoeff());
   for (int k = 0; k < kSubnetworkCount; ++k) {

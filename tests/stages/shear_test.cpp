@@ -1,5 +1,4 @@
-// triax-shear and the sub-network stresses: hand-built and random checks of
-// the decomposition, a drained shear of a small dense specimen (physics),
+// triax-shear: a drained shear of a small dense specimen (physics),
 // resume and thread-count reproducibility, and bad input.
 #include <gtest/gtest.h>
 
@@ -11,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "analysis/subnetworks.hpp"
 #include "dem/input_error.hpp"
 #include "dem/measurements.hpp"
 #include "io/checkpoint_file.hpp"
@@ -29,7 +27,6 @@ namespace triax {
 namespace {
 
 namespace fs = std::filesystem;
-using analysis::Subnetwork;
 using dem::Mat3;
 using dem::Vec3;
 
@@ -161,106 +158,6 @@ std::vector<double> column(const protocols::Table& t, const std::string& name) {
   const auto c = static_cast<std::size_t>(it - t.columns.begin());
   for (const auto& row : t.rows) v.push_back(row[c]);
   return v;
-}
-
-double max_abs(const Mat3& m) { return m.cwiseAbs().maxCoeff(); }
-
-// ---------------------------------------------------------------------------
-// Sub-networks
-
-TEST(Subnetworks, HandBuiltContactsGiveTheirOwnTensors) {
-  // One contact of each kind in a 1 mm box; expected sigma^k = f (x) d / V
-  // computed by hand from the linear law (kn = series k0 r_i, k0 r_j).
-  const double rc = 0.108e-3, rf = rc / 4, V = 1e-9;
-  const dem::Material m;  // k0 = 400 MPa, k_w = 1e7 N/m
-  const double k0 = m.stiffness_per_radius;
-  const double d1 = 2e-6, d2 = 1e-6, d3 = 3e-6, d4 = 1e-6;  // overlaps, m
-  const double L1 = rc + rf - d1, L2 = 2 * rf - d2, L3 = 2 * rc - d3;
-  const Vec3 n3 = Vec3(0, 1, 1).normalized();
-  dem::ParticleSet ps;
-  const Vec3 a(0.3e-3, 0.3e-3, 0.3e-3), c(0.7e-3, 0.3e-3, 0.3e-3), e(0.3e-3, 0.5e-3, 0.7e-3);
-  ps.add(a, rc, dem::Fraction::coarse);                     // 0
-  ps.add(a + Vec3(0, 0, L1), rf, dem::Fraction::fine);      // 1: CF with 0 along z
-  ps.add(c, rf, dem::Fraction::fine);                       // 2
-  ps.add(c + Vec3(L2, 0, 0), rf, dem::Fraction::fine);      // 3: FF with 2 along x
-  ps.add(e, rc, dem::Fraction::coarse);                     // 4
-  ps.add(e + L3 * n3, rc, dem::Fraction::coarse);           // 5: CC with 4 along (0, 1, 1)
-  ps.add(Vec3(rc - d4, 0.5e-3, 0.3e-3), rc, dem::Fraction::coarse);  // 6: on wall x-
-  dem::SystemState s;
-  s.particles = ps;
-  s.walls = dem::make_box_walls(Vec3::Zero(), Vec3::Constant(1e-3));
-  s.material = m;
-  const double fs = 1e-4;  // stored tangential force on 1, along x (normal to the z contact), N
-  s.history_pairs = {{0, 1}};
-  s.history_shear_force = {Vec3(fs, 0, 0)};
-  const dem::System system(s);
-
-  const analysis::SubnetworkStress sub = analysis::subnetwork_stress(system);
-  const auto series = [](double x, double y) { return x * y / (x + y); };
-  Mat3 cf = Mat3::Zero(), ff = Mat3::Zero(), cc = Mat3::Zero(), w = Mat3::Zero();
-  cf(2, 2) = series(k0 * rc, k0 * rf) * d1 * L1 / V;
-  cf(0, 2) = fs * L1 / V;  // f (x) d: the force's x with the branch's z
-  ff(0, 0) = series(k0 * rf, k0 * rf) * d2 * L2 / V;
-  cc = series(k0 * rc, k0 * rc) * d3 * L3 * n3 * n3.transpose() / V;
-  w(0, 0) = series(k0 * rc, m.wall_stiffness) * d4 * (rc - d4) / V;
-  const double tol = 1e-9 * max_abs(cf);
-  EXPECT_LT(max_abs(sub[Subnetwork::coarse_fine] - cf), tol);
-  EXPECT_LT(max_abs(sub[Subnetwork::fine_fine] - ff), tol);
-  EXPECT_LT(max_abs(sub[Subnetwork::coarse_coarse] - cc), tol);
-  EXPECT_LT(max_abs(sub[Subnetwork::walls] - w), tol);
-  for (int k = 0; k < analysis::kSubnetworkCount; ++k) EXPECT_EQ(sub.contacts[k], 1) << k;
-  const dem::ContactStress total = dem::contact_stress(system);
-  EXPECT_LT(max_abs(sub.total() - total.total), 1e-12 * max_abs(total.total));
-
-  // Both q forms by hand for FF (only sigma_xx = a): von Mises sqrt(3/2 s:s) = a,
-  // axial deviator 0 - a / 2; eta^k divides by the whole specimen's p.
-  const double p = total.total.trace() / 3.0;
-  const auto ratios = analysis::subnetwork_stress_ratios(sub, p);
-  const auto& eta_ff = ratios[static_cast<int>(Subnetwork::fine_fine)];
-  EXPECT_NEAR(eta_ff.von_mises, ff(0, 0) / p, 1e-9 * ff(0, 0) / p);
-  EXPECT_NEAR(eta_ff.axial, -0.5 * ff(0, 0) / p, 1e-9 * ff(0, 0) / p);
-  double axial_sum = 0.0;
-  for (const auto& r : ratios) axial_sum += r.axial;
-  EXPECT_NEAR(axial_sum, dem::invariants(total.total).stress_ratio, 1e-12);
-}
-
-TEST(Subnetworks, FourNetworksSumToTheContactStressOfARandomPacking) {
-  // Linearity of the Love-Weber sum: CC + CF + FF + W = dem::contact_stress().total
-  // (to rounding), on a binary packing sheared a little so that contacts carry
-  // stored tangential forces.
-  protocols::SpecimenSpec spec;
-  spec.fines_content = 0.3;
-  spec.size_ratio = 2.0;
-  spec.coarse_count = 40;
-  spec.seed = 3;
-  const protocols::PlacedSpecimen placed = protocols::place_random(spec);
-  dem::Material frictionless;
-  frictionless.friction = 0.0;
-  dem::System system(placed.particles, placed.walls, frictionless, dem::Numerics{});
-  protocols::CompressionSettings c;
-  c.target_stress = 100e3;
-  c.unbalanced_limit = 1e-2;
-  c.max_steps = 30000;
-  protocols::compress_isotropically(system, c);
-  system.set_friction(0.5);
-  system.walls().control[4].servo = system.walls().control[5].servo = false;
-  system.walls().velocity[4] = 0.01;
-  system.walls().velocity[5] = -0.01;
-  system.run(1000);
-
-  const analysis::SubnetworkStress sub = analysis::subnetwork_stress(system);
-  const dem::ContactStress cs = dem::contact_stress(system);
-  for (int k = 0; k < analysis::kSubnetworkCount; ++k) EXPECT_GT(sub.contacts[k], 0) << k;
-  bool sheared = false;
-  for (const Vec3& f : system.contacts().shear_force) sheared |= f.norm() > 0;
-  EXPECT_TRUE(sheared);
-  EXPECT_LT(max_abs(sub.total() - cs.total), 1e-12 * max_abs(cs.total));
-  EXPECT_LT(max_abs(sub.ball_ball() - cs.ball_ball), 1e-12 * max_abs(cs.total));
-  EXPECT_LT(max_abs(sub[Subnetwork::walls] - cs.ball_wall), 1e-12 * max_abs(cs.total));
-  const double p = cs.total.trace() / 3.0;
-  double sum = 0.0;
-  for (const auto& r : analysis::subnetwork_stress_ratios(sub, p)) sum += r.axial;
-  EXPECT_NEAR(sum, dem::invariants(cs.total).stress_ratio, 1e-12);
 }
 
 // ---------------------------------------------------------------------------

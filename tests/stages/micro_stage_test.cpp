@@ -1,0 +1,244 @@
+// triax-micro on hand-made artifacts: a pressed simple cubic block whose
+// answers are known (coordination 6 everywhere, the walls' stress equal to
+// the full contact tensor), a planted rattler, the side tables, the bytes
+// of two runs, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dem/input_error.hpp"
+#include "dem/linear_contact.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/hdf5.hpp"
+#include "io/program.hpp"
+#include "io/state_file.hpp"
+#include "stage/micro_stage.hpp"
+
+namespace triax {
+namespace {
+
+namespace fs = std::filesystem;
+using dem::Vec3;
+
+constexpr double kR = 0.108e-3;
+
+fs::path fresh_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(::testing::TempDir()) / "micro_stage_test" / info->name();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A 4^3 simple cubic block pressed by the walls so that every contact
+// carries one force f (see tests/analysis/lattice_test.cpp), plus one fine
+// sphere in a cubic void that touches nothing: the planted rattler. The
+// walls' stresses are those of the block at rest: 16 f / side^2.
+dem::SystemState pressed_block(double* wall_stress) {
+  const dem::Material m;
+  const double k = m.stiffness_per_radius * kR, d_bb = 1e-3 * kR;
+  const double f = dem::series_stiffness(k, k) * d_bb;
+  const double d_w = f / dem::series_stiffness(k, m.wall_stiffness);
+  const double spacing = 2 * kR - d_bb, side = 3 * spacing + 2 * (kR - d_w);
+  dem::SystemState s;
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x)
+        s.particles.add(Vec3(x, y, z) * spacing + Vec3::Constant(kR - d_w), kR, dem::Fraction::coarse);
+  s.particles.add(Vec3::Constant(kR - d_w + 0.5 * spacing), kR / 4, dem::Fraction::fine);
+  s.walls = dem::make_box_walls(Vec3::Zero(), Vec3::Constant(side));
+  *wall_stress = 16 * f / (side * side);
+  for (int w = 0; w < dem::kWallCount; ++w) s.walls.normal_force[w] = 16 * f;
+  s.material = m;
+  return s;
+}
+
+const io::Provenance kProvenance{"micro_stage_test", "v0-test", "", {}};
+
+// The block as a consolidation artifact (two pressures) and as a shear
+// artifact (a state at 5 % and the peak).
+struct Inputs {
+  std::string consolidation, shear;
+  double wall_stress = 0;
+};
+Inputs write_inputs(const fs::path& dir) {
+  Inputs in;
+  const dem::SystemState s = pressed_block(&in.wall_stress);
+  in.consolidation = (dir / "consolidation.h5").string();
+  {
+    io::ArtifactWriter w(in.consolidation, kProvenance);
+    w.write_state("/states/20000", s, "consolidate", 20e3);
+    w.write_state("/states/10000", s, "consolidate", 10e3);
+    w.commit();
+  }
+  in.shear = (dir / "shear.h5").string();
+  {
+    io::ArtifactWriter w(in.shear, kProvenance);
+    w.write_table("/history", {"axial_strain"}, {{0.0}, {0.05}}, {"1"});
+    w.write_state("/states/axial_strain_0.05", s, "shear", 20e3);
+    w.set_attribute("/states/axial_strain_0.05", "axial_strain", 0.05);
+    w.write_state("/states/peak", s, "shear", 20e3);
+    w.set_attribute("/states/peak", "axial_strain", 0.03);
+    w.commit();
+  }
+  return in;
+}
+
+stage::StageOptions options_for(std::vector<std::string> in, const fs::path& out, std::vector<std::string> sets = {}) {
+  stage::StageOptions o;
+  o.inputs = std::move(in);
+  o.out = out.string();
+  o.sets = std::move(sets);
+  o.quiet = true;
+  return o;
+}
+
+int run_stage(const stage::StageOptions& o, std::string* error_text = nullptr) {
+  ::testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStdout();
+  const int code = io::run_program("triax-micro", [&] { return stage::run_micro_stage(o); });
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  (void)::testing::internal::GetCapturedStdout();
+  if (error_text) *error_text = err;
+  return code;
+}
+
+template <typename T>
+std::vector<T> dataset(const std::string& path, const std::string& name, hid_t type) {
+  const io::hdf5::Id f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  const io::hdf5::Id d(io::hdf5::check(H5Dopen2(f.get(), name.c_str(), H5P_DEFAULT), "open " + name), H5Dclose);
+  std::size_t n = 1;
+  for (const auto e : io::hdf5::dataset_shape(d.get())) n *= e;
+  std::vector<T> v(n);
+  io::hdf5::read_all(d.get(), type, v.data());
+  return v;
+}
+
+TEST(MicroStage, PressedBlockGivesItsKnownFabricAndStress) {
+  const fs::path dir = fresh_dir();
+  const Inputs in = write_inputs(dir);
+  const std::string out = (dir / "micro.h5").string();
+  ASSERT_EQ(run_stage(options_for({in.consolidation, in.shear}, out)), 0);
+
+  // By pressure, then strain: the peak (3 %) before 5 %.
+  const protocols::Table summary = io::read_table(out, "/summary");
+  ASSERT_EQ(summary.rows.size(), 4u);
+  const std::vector<std::string> groups = {"/states/0/10000", "/states/0/20000", "/states/1/peak",
+                                           "/states/1/axial_strain_0.05"};
+  const auto col = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(summary.columns.begin(), summary.columns.end(), name) -
+                                    summary.columns.begin());
+  };
+  for (std::size_t r = 0; r < groups.size(); ++r) {
+    const std::vector<double>& row = summary.rows[r];
+    const std::string& g = groups[r];
+    // The input's group: /states/0/10000 comes from /states/10000.
+    EXPECT_EQ(io::read_string_attribute(out, g, "source_group"), "/states/" + g.substr(g.rfind('/') + 1));
+    // 64 coarse with 6 contacts each, one fine with none: a rattler.
+    const auto z = dataset<std::int32_t>(out, g + "/particles/coordination", H5T_NATIVE_INT32);
+    const auto rattler = dataset<std::uint8_t>(out, g + "/particles/rattler", H5T_NATIVE_UINT8);
+    ASSERT_EQ(z.size(), 65u);
+    for (std::size_t p = 0; p < 64; ++p) EXPECT_EQ(z[p], 6);
+    EXPECT_EQ(z[64], 0);
+    EXPECT_EQ(rattler[64], 1);
+    EXPECT_DOUBLE_EQ(row[col("rattler_fraction_fines")], 1.0);
+    EXPECT_DOUBLE_EQ(row[col("rattler_fraction_coarse")], 0.0);
+    EXPECT_DOUBLE_EQ(row[col("mechanical_coordination")], 6.0);
+    EXPECT_NEAR(row[col("mean_coordination")], 6.0 * 64 / 65, 1e-12);
+    EXPECT_GT(row[col("skeleton_void_ratio")], row[col("void_ratio")]);
+    EXPECT_DOUBLE_EQ(io::read_double_attribute(out, g, "void_ratio"), row[col("void_ratio")]);
+    // At rest the full contact tensor is the walls' stress.
+    EXPECT_NEAR(row[col("p_contacts")], in.wall_stress, 1e-9 * in.wall_stress);
+    EXPECT_NEAR(row[col("p")], in.wall_stress, 1e-9 * in.wall_stress);
+    EXPECT_NEAR(row[col("stress_ratio_contacts")], 0.0, 1e-9);
+    EXPECT_EQ(row[col("contacts_cc")], 3 * 16 * 3);
+    EXPECT_EQ(row[col("contacts_walls")], 6 * 16);
+    const auto total = dataset<double>(out, g + "/stress/total", H5T_NATIVE_DOUBLE);
+    EXPECT_NEAR(total[0], in.wall_stress, 1e-9 * in.wall_stress);
+    EXPECT_NEAR(total[4], in.wall_stress, 1e-9 * in.wall_stress);
+    EXPECT_NEAR(total[1], 0.0, 1e-9 * in.wall_stress);
+  }
+  EXPECT_EQ(summary.rows[0][col("confining_pressure")], 10e3);
+  EXPECT_TRUE(std::isnan(summary.rows[0][col("axial_strain")]));
+  EXPECT_EQ(summary.rows[2][col("is_peak")], 1.0);
+  EXPECT_EQ(summary.rows[2][col("axial_strain")], 0.03);
+  EXPECT_EQ(summary.rows[3][col("input")], 1.0);
+
+  // Side tables: the summary with a group column, the coordination
+  // distribution (7 values 0..6 per state), and the ParaView description.
+  std::istringstream csv(text_of(dir / "micro.summary.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("group,input,confining_pressure,", 0), 0u) << line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("/states/0/10000,0,10000,nan,0,65,64,1,", 0), 0u) << line;
+  const std::string coordination = text_of(dir / "micro.coordination.csv");
+  EXPECT_NE(coordination.find("\n/states/0/10000,0,0,1,1,0,1,"), std::string::npos) << coordination;
+  EXPECT_NE(coordination.find("\n/states/1/peak,6,64,0,64,1,0,"), std::string::npos) << coordination;
+  const std::string xdmf = text_of(dir / "micro.xdmf");
+  EXPECT_NE(xdmf.find("micro.h5:/states/1/peak/particles/coordination"), std::string::npos);
+  EXPECT_NE(xdmf.find("NumberOfElements=\"65\""), std::string::npos);
+}
+
+TEST(MicroStage, IterativeRuleAndThresholdAreKeys) {
+  const fs::path dir = fresh_dir();
+  const Inputs in = write_inputs(dir);
+  const std::string out = (dir / "micro.h5").string();
+  // With 7 contacts required everybody is a rattler.
+  ASSERT_EQ(run_stage(options_for({in.consolidation}, out, {"micro.rattler_min_contacts=7", "micro.rattler_iterative=true"})), 0);
+  const protocols::Table summary = io::read_table(out, "/summary");
+  const auto c = static_cast<std::size_t>(std::find(summary.columns.begin(), summary.columns.end(), "rattler_fraction") -
+                                          summary.columns.begin());
+  EXPECT_DOUBLE_EQ(summary.rows[0][c], 1.0);
+  EXPECT_EQ(io::read_double_attribute(out, "/", "rattler_min_contacts"), 7.0);
+}
+
+TEST(MicroStage, TwoRunsGiveTheSameBytes) {
+  const fs::path dir = fresh_dir();
+  const Inputs in = write_inputs(dir);
+  ASSERT_EQ(run_stage(options_for({in.consolidation, in.shear}, dir / "a.h5")), 0);
+  ASSERT_EQ(run_stage(options_for({in.consolidation, in.shear}, dir / "b.h5")), 0);
+  EXPECT_EQ(text_of(dir / "a.h5"), text_of(dir / "b.h5"));
+  EXPECT_EQ(text_of(dir / "a.summary.csv"), text_of(dir / "b.summary.csv"));
+}
+
+TEST(MicroStage, BadInputIsRefusedByNameAndLeavesAnExistingOutputAlone) {
+  const fs::path dir = fresh_dir();
+  const Inputs in = write_inputs(dir);
+  const fs::path out = dir / "micro.h5";
+  ASSERT_EQ(run_stage(options_for({in.consolidation}, out)), 0);
+  const std::string before = text_of(out);
+
+  std::string error;
+  EXPECT_EQ(run_stage(options_for({in.consolidation}, out, {"micro.rattler_count=3"}), &error), 2);
+  EXPECT_NE(error.find("micro.rattler_count"), std::string::npos) << error;
+  EXPECT_EQ(run_stage(options_for({in.consolidation}, out, {"micro.rattler_min_contacts=-1"}), &error), 2);
+  EXPECT_NE(error.find("micro.rattler_min_contacts"), std::string::npos) << error;
+  EXPECT_NE(error.find("[0, 64]"), std::string::npos) << error;
+
+  const std::string not_a_state = (dir / "table.h5").string();
+  {
+    io::ArtifactWriter w(not_a_state, kProvenance);
+    w.write_table("/history", {"x"}, {{1.0}}, {"1"});
+    w.commit();
+  }
+  EXPECT_EQ(run_stage(options_for({in.consolidation, not_a_state}, out), &error), 2);
+  EXPECT_NE(error.find("table.h5"), std::string::npos) << error;
+  EXPECT_NE(error.find("not a specimen state"), std::string::npos) << error;
+  EXPECT_EQ(run_stage(options_for({}, out), &error), 2);
+  EXPECT_EQ(text_of(out), before);
+}
+
+}  // namespace
+}  // namespace triax
