@@ -4,6 +4,7 @@
 
 #include <array>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,22 @@ TEST(DegenerateData, SingularCovarianceIsAnInputError) {
   const std::vector<Peak> flat = synthetic_peaks<Eq9>({0.0, 100, 1.3}, {0.1}, testing::kStudyPressuresKpa);
   const std::string message = error_of([&] { least_squares_eq9(flat, {{0.0, 100.0, 1.3}}, "Eq. 9 test"); });
   EXPECT_TRUE(contains(message, "Eq. 9 test: the data do not determine the parameters")) << message;
+}
+
+TEST(DegenerateData, StartsOutsideTheDomainAreNeverHandedToCeres) {
+  // p1 <= 0 is outside Eq. 9's domain: such a start is skipped (Ceres would
+  // fail its first evaluation), and with no other start the fit fails by name.
+  const std::vector<Peak> peaks = synthetic_peaks<Eq9>({-0.3, 100, 1.3}, {0.1}, testing::kStudyPressuresKpa);
+  try {
+    least_squares_eq9(peaks, {{-0.3, -100.0, 1.3}}, "Eq. 9 test");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(contains(e.what(), "Eq. 9 test: the least-squares solve failed: no usable starting value")) << e.what();
+  }
+  // A bad start beside a good one: the good one's solution.
+  const LeastSquaresFit fit = least_squares_eq9(peaks, {{-0.3, -100.0, 1.3}, {-0.2, 150.0, 1.2}}, "Eq. 9 test");
+  EXPECT_EQ(fit.start, 1u);
+  EXPECT_NEAR(fit.values[Eq9::p1_kpa], 100.0, 1e-6);
 }
 
 TEST(DegenerateData, NoPeaksAtAll) {
