@@ -16,8 +16,14 @@ mkdir -p "$out"
 "$bin/triax-consolidate" --config "$config" --in "$out/pack.h5" --out "$out/consolidate.h5"
 # One shear test per consolidation pressure of the preset.
 pressures=$(sed -n 's/^ *pressures_kpa: *\[\(.*\)\].*/\1/p' "$config" | tr ',' ' ')
+shears=()
 for p in $pressures; do
   "$bin/triax-shear" --config "$config" --set shear.confining_pressure_kpa="$p" \
     --in "$out/consolidate.h5" --out "$out/shear-${p}kpa.h5"
+  shears+=("$out/shear-${p}kpa.h5")
 done
+# The micro-mechanics of every state made above (micro.h5, micro.*.csv,
+# micro.xdmf for ParaView).
+"$bin/triax-micro" --config "$config" --in "$out/pack.h5" "$out/consolidate.h5" "${shears[@]}" \
+  --out "$out/micro.h5"
 echo "demo.sh: artifacts in $out"
