@@ -29,11 +29,7 @@ int run_fit_stage(const StageOptions& options) {
   settings.fines_content_tolerance =
       config.get_double("fit.fines_content_tolerance", 0.01, io::Range{0.0, 0.5, true, false});
   settings.require_eq10 = config.get_bool("fit.require_eq10", false);
-  // One preset configures every stage: material and numerics belong to
-  // the simulation stages, which check them.
-  std::vector<std::string> others = other_sections({"fit"});
-  others.insert(others.end(), {"material", "numerics"});
-  config.require_all_used(others);
+  config.require_all_used(other_sections({"fit"}, /*reads_engine=*/false));
   if (options.inputs.empty())
     throw InputError("--in: triax-fit needs at least one input (shear artifacts or CSVs of peaks)");
   io::check_output_path(options.out, "the fitted criteria (HDF5)");
@@ -49,8 +45,9 @@ int run_fit_stage(const StageOptions& options) {
   const std::string yaml_path = fit_yaml_path_for(options.out);
   io::ArtifactWriter writer(options.out, io::make_provenance(kProgram, config, options.inputs));
   fit::write_fit_artifact(writer, result);
-  writer.commit();
+  // The YAML first: a reader that finds OUT finds it beside it.
   io::write_text_atomically(yaml_path, fit::fit_yaml(result));
+  writer.commit();
 
   std::printf("%s: wrote %s and %s: %zu peaks from %zu input%s, %zu fines content%s\n", kProgram,
               options.out.c_str(), yaml_path.c_str(), result.peaks.size(), options.inputs.size(),
