@@ -89,11 +89,12 @@ void warn_if_material_differs(const std::string& input, const dem::Material& sta
               << " was made with another density or stiffness than material.* gives; the shear uses material.*\n";
 }
 
-void warn_inertial(double inertial_number, const char* when, const protocols::ShearProtocol& shear) {
+void warn_inertial(double inertial_number, double limit, const char* when, const protocols::ShearProtocol& shear) {
   std::fprintf(stderr,
-               "%s: warning: inertial number I = %.3g %s exceeds %.0e (rate %.3g 1/s, d = %.4g mm, rho = %.4g "
-               "kg/m^3 with density_scale): the shear is not quasi-static; lower shear.strain_rate_per_s\n",
-               kProgram, inertial_number, when, kQuasiStaticInertialNumber, shear.settings().strain_rate,
+               "%s: warning: inertial number I = %.3g %s exceeds shear.max_inertial_number = %.3g (rate %.3g 1/s, "
+               "d = %.4g mm, rho = %.4g kg/m^3 with density_scale): the shear is not quasi-static; lower "
+               "shear.strain_rate_per_s\n",
+               kProgram, inertial_number, when, limit, shear.settings().strain_rate,
                shear.inertial_number_diameter() * 1e3, shear.inertial_number_density());
 }
 
@@ -120,6 +121,10 @@ int run_shear_stage(const StageOptions& options) {
   settings.state_strains = config.get_double_list("shear.state_strains", default_strains,
                                                   io::Range{0, final_strain, false, true}, true);
   settings.servo_gain = config.get_double("shear.servo_gain", 0.5, io::Range{0, 1, false, true});
+  // Above it a warning says the shear is not quasi-static (a reduced demo
+  // may accept 1e-3 on purpose and say so here).
+  const double max_inertial = config.get_double("shear.max_inertial_number", kQuasiStaticInertialNumber,
+                                                io::Range{0, 1, false, true});
   settings.servo_max_wall_travel = config.get_double("shear.servo_max_wall_travel", 1e-3, io::Range{0, 1, false, true});
   const dem::Material material = io::read_material(config);
   const dem::Numerics numerics = io::read_numerics(config);
@@ -188,8 +193,8 @@ int run_shear_stage(const StageOptions& options) {
     }
   }
   bool warned = false;
-  if (!options.resume && shear->max_inertial_number() > kQuasiStaticInertialNumber) {
-    warn_inertial(shear->max_inertial_number(), "at the start", *shear);
+  if (!options.resume && shear->max_inertial_number() > max_inertial) {
+    warn_inertial(shear->max_inertial_number(), max_inertial, "at the start", *shear);
     warned = true;
   }
 
@@ -208,8 +213,8 @@ int run_shear_stage(const StageOptions& options) {
               << "; checkpoint written to " << checkpoint_path << " (rerun with --resume to continue)\n";
     return 3;
   }
-  if (!warned && shear->max_inertial_number() > kQuasiStaticInertialNumber)
-    warn_inertial(shear->max_inertial_number(), "(largest recorded)", *shear);
+  if (!warned && shear->max_inertial_number() > max_inertial)
+    warn_inertial(shear->max_inertial_number(), max_inertial, "(largest recorded)", *shear);
 
   // The artifact.
   const dem::System& system = shear->system();

@@ -36,13 +36,14 @@
 // a file that is not a state, a checkpoint of another run); 3 stopped by
 // SIGINT/SIGTERM with the checkpoint written (rerun with --resume);
 // 1 anything else. A failed or stopped run never touches an existing OUT.
-// A warning goes to stderr when the inertial number exceeds 1e-4.
+// A warning goes to stderr when the inertial number exceeds
+// shear.max_inertial_number (default 1e-4).
 #include "stage/stage_options.hpp"
 
 namespace triax::stage {
 
 // The largest inertial number a shear may reach and still count as
-// quasi-static (PHYSICS.md, Scale of the work).
+// quasi-static (PHYSICS.md, Scale of the work): shear.max_inertial_number's default.
 inline constexpr double kQuasiStaticInertialNumber = 1e-4;
 
 int run_shear_stage(const StageOptions& options);

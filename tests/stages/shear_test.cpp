@@ -359,6 +359,20 @@ TEST(ShearStage, StrainRateFollowsTheScheduleUnlessGiven) {
   EXPECT_NE(err.find("shear.strain_rate_schedule_kpa and shear.strain_rate_schedule_per_s"), std::string::npos) << err;
 }
 
+TEST(ShearStage, InertialNumberWarningFollowsItsLimit) {
+  // 29 1/s gives I ~ 1e-3: above the default 1e-4, below a limit of 2e-3.
+  const fs::path dir = fresh_dir();
+  const std::string in = write_single_state(dir, quick_specimen());
+  std::string err;
+  const std::vector<std::string> fast = {"shear.final_axial_strain=0.0005", "shear.strain_rate_per_s=29"};
+  ASSERT_EQ(run_stage(options_for(in, dir / "default.h5", fast), &err), 0) << err;
+  EXPECT_NE(err.find("exceeds shear.max_inertial_number = 0.0001"), std::string::npos) << err;
+  std::vector<std::string> accepted = fast;
+  accepted.push_back("shear.max_inertial_number=2e-3");
+  ASSERT_EQ(run_stage(options_for(in, dir / "accepted.h5", accepted), &err), 0) << err;
+  EXPECT_EQ(err.find("warning"), std::string::npos) << err;
+}
+
 // ---------------------------------------------------------------------------
 // Bad input
 
