@@ -1,9 +1,11 @@
 # Libraries, in dependency order: dem (engine) <- analysis <- protocols <- io
 # <- fit (the failure-criterion fits) <- stage (the glue every stage
-# executable calls).
+# executable calls). pipeline (the pipeline file, store and runner)
+# depends on io only.
 add_subdirectory(dem)
 add_subdirectory(analysis)
 add_subdirectory(protocols)
 add_subdirectory(io)
+add_subdirectory(pipeline)
 add_subdirectory(fit)
 add_subdirectory(stage)

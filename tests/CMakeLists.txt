@@ -55,3 +55,12 @@ triax_test(stage_test
   stages/shear_test.cpp
   stages/stage_options_test.cpp
 )
+
+set(TRIAX_TEST_LIBS triax_pipeline)
+triax_test(pipeline_test
+  pipeline/canonical_yaml_test.cpp
+  pipeline/config_overlay_test.cpp
+  pipeline/plan_errors_test.cpp
+  pipeline/plan_graph_test.cpp
+  pipeline/plan_test.cpp
+)

@@ -1,0 +1,17 @@
+# lib/pipeline: the pipeline file expanded into a plan of runs, and the
+# runner's store, lock file and executor. Knows nothing of physics: it runs
+# programs and hashes files (io only, for InputError, hashes and config).
+add_library(triax_pipeline
+  canonical_yaml.cpp
+  config_overlay.cpp
+  pipeline_file.cpp
+  plan.cpp
+  plan_dot.cpp
+  plan_expansion.cpp
+  scalar_number.cpp
+  stage_order.cpp
+  substitution.cpp
+  yaml_source.cpp
+)
+target_include_directories(triax_pipeline PUBLIC ${CMAKE_SOURCE_DIR}/lib)
+target_link_libraries(triax_pipeline PUBLIC triax_io yaml-cpp)

@@ -1,0 +1,304 @@
+#include "pipeline/pipeline_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "pipeline/plan_expansion.hpp"
+#include "pipeline/scalar_number.hpp"
+
+namespace triax::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kFileKeys = {"description", "vars", "config", "stages", "check", "golden"};
+const std::vector<std::string> kStageKeys = {"description", "program", "foreach", "inputs", "config", "set"};
+const std::vector<std::string> kInputKeys = {"stage", "where"};
+const std::vector<std::string> kToleranceKeys = {"absolute", "relative"};
+
+// A variable: [A-Za-z_][A-Za-z0-9_]*; a stage may also have '-' after the
+// first character (stage names become file names and DOT node names).
+bool is_name(const std::string& text, bool dashes) {
+  if (text.empty() || !(std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_')) return false;
+  for (const char c : text) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || (dashes && c == '-'))) return false;
+  }
+  return true;
+}
+
+void require_variable_name(const MapEntry& entry) {
+  if (is_name(entry.key, false)) return;
+  fail(entry.key_at,
+       "'" + entry.key + "' is not a variable name, expected letters, digits and _, not starting with a digit");
+}
+
+Variables read_vars(const MapEntry& section) {
+  Variables vars;
+  for (const auto& entry : map_entries(section.value, section.key_at, "vars")) {
+    require_variable_name(entry);
+    const YAML::Node& value = entry.value.node;
+    if (value.IsSequence()) {
+      for (const auto& element : value) {
+        if (element.IsScalar()) continue;
+        fail(SourceNode{element, entry.value.file}.where(entry.value_at()),
+             "an element of variable '" + entry.key + "' must be a single value, not " + show(element));
+      }
+    } else if (!value.IsScalar()) {
+      fail(entry.value_at(), "variable '" + entry.key + "' must be a value or a list of values, not " + show(value));
+    }
+    vars.emplace(entry.key, entry.value);
+  }
+  return vars;
+}
+
+// `config:` is a YAML file (relative to the pipeline file's directory) or an inline mapping.
+SourceNode read_config(const MapEntry& entry, const std::string& directory) {
+  SourceNode config = entry.value;
+  if (config.node.IsScalar()) {
+    const std::string path = (fs::path(directory) / config.node.Scalar()).lexically_normal().string();
+    config = {load_yaml_file(path, entry.value_at()), path};
+  }
+  if (!config.node.IsNull() && !config.node.IsMap()) {
+    fail(config.where(entry.value_at()),
+         "the config must be a mapping of sections or the name of a YAML file, not " + show(config.node));
+  }
+  return config;
+}
+
+// Foreach values go into run ids, which are file names: "shear[f=0.2,p=100]".
+void require_run_id_part(const std::string& variable, const std::string& value, const SourceLocation& at) {
+  const bool safe = !value.empty() && std::all_of(value.begin(), value.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '-';
+  });
+  if (safe) return;
+  fail(at, "the value '" + value + "' of foreach variable '" + variable +
+               "' cannot be part of a run id (a file name), expected letters, digits and . _ + - only");
+}
+
+// A foreach variable's values: a list, or "${name}" naming a list variable.
+ForeachDecl read_foreach_variable(const MapEntry& entry, const Variables& vars) {
+  require_variable_name(entry);
+  const std::string expected = "a list of values such as [0.1, 0.2] or \"${name}\" naming a list variable";
+  SourceNode list = entry.value;
+  if (list.node.IsScalar()) {
+    if (const auto name = variable_reference(list.node.Scalar())) {
+      list = variable(*name, list.node.Scalar(), entry.value_at(), vars);
+      if (!list.node.IsSequence()) {
+        fail(entry.value_at(), "foreach variable '" + entry.key + "' must be " + expected + "; '" + *name +
+                                   "' is the single value " + show(list.node));
+      }
+    }
+  }
+  if (!list.node.IsSequence()) {
+    fail(entry.value_at(), "foreach variable '" + entry.key + "' must be " + expected + ", not " + show(list.node));
+  }
+  if (list.node.size() == 0)
+    fail(entry.value_at(), "foreach variable '" + entry.key + "' has no values, expected at least one");
+  ForeachDecl decl{entry.key, entry.key_at, {}};
+  for (const auto& element : list.node) {
+    const SourceNode value{element, list.file};
+    const SourceLocation at = value.where(entry.value_at());
+    if (!element.IsScalar()) {
+      fail(at, "a value of foreach variable '" + entry.key + "' must be a single value, not " + show(element));
+    }
+    require_run_id_part(entry.key, element.Scalar(), at);
+    for (const auto& earlier : decl.values) {
+      if (!same_scalar(earlier.node.Scalar(), element.Scalar())) continue;
+      fail(at, "foreach variable '" + entry.key + "' has the value " + element.Scalar() + " twice (first " +
+                   earlier.node.Scalar() + " at line " + std::to_string(earlier.where().line) +
+                   "), expected distinct values: each run id must be unique");
+    }
+    decl.values.push_back(value);
+  }
+  return decl;
+}
+
+InputDecl read_input(const SourceNode& element, const SourceLocation& fallback) {
+  InputDecl input;
+  input.where = element.where(fallback);
+  input.text = show(element.node);
+  const std::string expected = "a stage name or {stage: NAME, where: {variable: value}}";
+  if (element.node.IsScalar()) {
+    input.stage = element.node.Scalar();
+    input.stage_at = input.where;
+    return input;
+  }
+  if (!element.node.IsMap()) fail(input.where, "an input must be " + expected + ", not " + input.text);
+  const auto entries = map_entries(element, input.where, "an input");
+  require_known_keys(entries, kInputKeys);
+  for (const auto& entry : entries) {
+    if (entry.key == "stage") {
+      input.stage = scalar_text(entry.value, entry.key_at, "an input's stage", "a stage name");
+      input.stage_at = entry.value_at();
+    } else {
+      input.conditions = map_entries(entry.value, entry.key_at, "an input's where");
+      for (const auto& condition : input.conditions) require_variable_name(condition);
+    }
+  }
+  if (input.stage.empty()) fail(input.where, "an input must name its stage, expected " + expected);
+  return input;
+}
+
+std::vector<InputDecl> read_inputs(const MapEntry& entry) {
+  const YAML::Node& list = entry.value.node;
+  if (list.IsNull()) return {};
+  if (!list.IsSequence()) {
+    fail(entry.value_at(), "inputs must be a list of stage names or {stage: NAME, where: {...}}, not " + show(list));
+  }
+  std::vector<InputDecl> inputs;
+  for (const auto& element : list) inputs.push_back(read_input({element, entry.value.file}, entry.value_at()));
+  return inputs;
+}
+
+// `set:` keys are dotted paths into the configuration, as a program's --set.
+std::vector<SetDecl> read_sets(const MapEntry& section) {
+  std::vector<SetDecl> sets;
+  for (const auto& entry : map_entries(section.value, section.key_at, "set")) {
+    SetDecl set{{}, entry.key_at, entry.value};
+    for (std::size_t start = 0;;) {
+      const auto dot = entry.key.find('.', start);
+      set.path.push_back(entry.key.substr(start, dot - start));
+      if (set.path.back().empty()) {
+        fail(entry.key_at, "set key '" + entry.key +
+                               "' has an empty part, expected dotted names such as "
+                               "shear.confining_pressure_kpa");
+      }
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    sets.push_back(std::move(set));
+  }
+  return sets;
+}
+
+StageDecl read_stage(const MapEntry& entry, const Variables& vars, const std::string& directory) {
+  if (!is_name(entry.key, true)) {
+    fail(entry.key_at, "'" + entry.key +
+                           "' is not a stage name, expected letters, digits, _ and -, "
+                           "starting with a letter or _");
+  }
+  StageDecl stage{entry.key, entry.key_at, {}, {}, {}, {YAML::Node(YAML::NodeType::Null), entry.value.file}, {}};
+  const std::string what = "stage '" + entry.key + "'";
+  if (!entry.value.node.IsMap()) {
+    fail(entry.value_at(), what + " must be a mapping with a program, not " + show(entry.value.node));
+  }
+  const auto keys = map_entries(entry.value, entry.key_at, what);
+  require_known_keys(keys, kStageKeys);
+  for (const auto& key : keys) {
+    if (key.key == "program") {
+      stage.program =
+          scalar_text(key.value, key.key_at, "the program of " + what, "an executable name such as triax-shear");
+      if (stage.program.empty())
+        fail(key.value_at(), "the program of " + what + " is empty, expected an executable name");
+    } else if (key.key == "foreach") {
+      for (const auto& variable : map_entries(key.value, key.key_at, "foreach")) {
+        stage.foreach.push_back(read_foreach_variable(variable, vars));
+      }
+    } else if (key.key == "inputs") {
+      stage.inputs = read_inputs(key);
+    } else if (key.key == "config") {
+      stage.config = read_config(key, directory);
+    } else if (key.key == "set") {
+      stage.sets = read_sets(key);
+    }
+  }
+  if (stage.program.empty()) fail(entry.key_at, what + " has no program, expected 'program: NAME' such as triax-shear");
+  return stage;
+}
+
+std::string stage_names(const PipelineFile& file) {
+  std::string names;
+  for (const auto& stage : file.stages) names += (names.empty() ? "" : ", ") + stage.name;
+  return names;
+}
+
+void require_stages_exist(const PipelineFile& file) {
+  for (const auto& stage : file.stages) {
+    for (const auto& input : stage.inputs) {
+      if (file.stage(input.stage)) continue;
+      fail(input.stage_at, "input '" + input.stage + "' of stage '" + stage.name +
+                               "' names no stage, expected one of: " + stage_names(file));
+    }
+  }
+}
+
+double read_tolerance(const MapEntry& entry, const std::string& quantity) {
+  const std::string what = "the " + entry.key + " tolerance of '" + quantity + "'";
+  const auto value = decimal_number(scalar_text(entry.value, entry.key_at, what, "a number >= 0"));
+  if (!value || *value < 0) fail(entry.value_at(), what + " must be a number >= 0, not " + show(entry.value.node));
+  return *value;
+}
+
+// check: {stage: {quantity: {absolute: x, relative: y}}}
+std::map<std::string, std::vector<CheckedQuantity>> read_checks(const MapEntry& section, const PipelineFile& file) {
+  std::map<std::string, std::vector<CheckedQuantity>> checks;
+  for (const auto& stage : map_entries(section.value, section.key_at, "check")) {
+    if (!file.stage(stage.key)) {
+      fail(stage.key_at, "check names no stage '" + stage.key + "', expected one of: " + stage_names(file));
+    }
+    auto& quantities = checks[stage.key];
+    for (const auto& quantity : map_entries(stage.value, stage.key_at, "the checks of stage '" + stage.key + "'")) {
+      CheckedQuantity checked{quantity.key, {}};
+      const auto bounds = map_entries(quantity.value, quantity.key_at, "the tolerance of '" + quantity.key + "'");
+      require_known_keys(bounds, kToleranceKeys);
+      for (const auto& bound : bounds) {
+        (bound.key == "absolute" ? checked.tolerance.absolute : checked.tolerance.relative) =
+            read_tolerance(bound, quantity.key);
+      }
+      quantities.push_back(checked);
+    }
+  }
+  return checks;
+}
+
+}  // namespace
+
+const StageDecl* PipelineFile::stage(const std::string& name) const {
+  for (const auto& decl : stages) {
+    if (decl.name == name) return &decl;
+  }
+  return nullptr;
+}
+
+PipelineFile read_pipeline_file(const std::string& path) {
+  const SourceLocation start{path, 1, 1};
+  const SourceNode root{load_yaml_file(path, {path, 0, 0}), path};
+  if (root.node.IsNull()) fail(start, "the pipeline file is empty, expected a mapping with stages");
+  const auto sections = map_entries(root, start, "a pipeline file");
+  require_known_keys(sections, kFileKeys);
+
+  PipelineFile file;
+  file.path = path;
+  file.name = fs::path(path).stem().string();
+  file.directory = fs::path(path).parent_path().string();
+  if (file.directory.empty()) file.directory = ".";
+  file.config = {YAML::Node(YAML::NodeType::Null), path};
+  std::string golden = "../golden";
+  // Sections may come in any order, but stages need vars, checks need stages.
+  const auto section = [&sections](const std::string& key) -> const MapEntry* {
+    for (const auto& entry : sections) {
+      if (entry.key == key) return &entry;
+    }
+    return nullptr;
+  };
+  if (const auto* vars = section("vars")) file.vars = read_vars(*vars);
+  if (const auto* config = section("config")) file.config = read_config(*config, file.directory);
+  const auto* stages = section("stages");
+  if (!stages) fail(start, "no 'stages:', expected a mapping of stage names to stages");
+  for (const auto& entry : map_entries(stages->value, stages->key_at, "stages")) {
+    file.stages.push_back(read_stage(entry, file.vars, file.directory));
+  }
+  if (file.stages.empty()) fail(stages->key_at, "'stages:' is empty, expected at least one stage");
+  require_stages_exist(file);
+  if (const auto* check = section("check")) file.checks = read_checks(*check, file);
+  if (const auto* entry = section("golden")) {
+    golden = scalar_text(entry->value, entry->key_at, "golden", "a directory name such as ../golden");
+  }
+  file.golden_file = (fs::path(file.directory) / golden / (file.name + ".yaml")).lexically_normal().string();
+  return file;
+}
+
+Plan load_plan(const std::string& path) { return expand_plan(read_pipeline_file(path)); }
+
+}  // namespace triax::pipeline
