@@ -93,8 +93,9 @@ ForeachDecl read_foreach_variable(const MapEntry& entry, const Variables& vars) 
   if (!list.node.IsSequence()) {
     fail(entry.value_at(), "foreach variable '" + entry.key + "' must be " + expected + ", not " + show(list.node));
   }
-  if (list.node.size() == 0)
+  if (list.node.size() == 0) {
     fail(entry.value_at(), "foreach variable '" + entry.key + "' has no values, expected at least one");
+  }
   ForeachDecl decl{entry.key, entry.key_at, {}};
   for (const auto& element : list.node) {
     const SourceNode value{element, list.file};

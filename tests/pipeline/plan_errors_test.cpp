@@ -161,5 +161,16 @@ TEST_F(PlanErrorTest, WrongShapes) {
                      "pipe.yaml:1:11: variable 'v' must be a value or a list of values"));
 }
 
+TEST_F(PlanErrorTest, ConfigShapes) {
+  EXPECT_TRUE(begins(error("stages:\n  a:\n    program: p\n    config: [1]\n"),
+                     "pipe.yaml:4:13: the config must be a mapping of sections or the name of a YAML file, not [1]"));
+  // yaml-cpp keeps both entries of a repeated key; the plan refuses it.
+  EXPECT_EQ(error("config:\n  shear:\n    p: 1\n    p: 2\nstages:\n  a: {program: p}\n"),
+            "pipe.yaml:4:5: duplicate key 'p' in the configuration (first at line 3), expected each key once");
+  EXPECT_EQ(error("vars: {ps: [1, 2]}\nstages:\n  s: {program: s, foreach: {p: [1, 2]}}\n"
+                  "  m: {program: m, inputs: [{stage: s, where: {p: \"${ps}\"}}]}\n"),
+            "pipe.yaml:4:50: where p must be a single value, not [1, 2]");
+}
+
 }  // namespace
 }  // namespace triax::pipeline
