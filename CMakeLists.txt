@@ -47,6 +47,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_subdirectory(lib)
 add_subdirectory(stages)
+add_subdirectory(pipeline)
+
+# `cmake --install` puts every program in one bin/, where triax finds the
+# stages beside itself.
+install(TARGETS triax triax-pack triax-consolidate triax-shear triax-micro triax-fit triax-bench
+        RUNTIME DESTINATION bin)
 
 enable_testing()
 add_subdirectory(tests)

@@ -29,6 +29,7 @@ triax_test(analysis_test
 
 set(TRIAX_TEST_LIBS triax_io)
 triax_test(io_test
+  io/artifact_values_test.cpp
   io/config_test.cpp
   io/state_file_test.cpp
   io/text_file_test.cpp
@@ -60,7 +61,19 @@ set(TRIAX_TEST_LIBS triax_pipeline)
 triax_test(pipeline_test
   pipeline/canonical_yaml_test.cpp
   pipeline/config_overlay_test.cpp
+  pipeline/executor_test.cpp
+  pipeline/golden_test.cpp
+  pipeline/interrupt_test.cpp
   pipeline/plan_errors_test.cpp
   pipeline/plan_graph_test.cpp
   pipeline/plan_test.cpp
+  pipeline/status_test.cpp
+  pipeline/store_parts_test.cpp
 )
+
+# The runner's tests run triax-fake-stage, a stand-in stage program that
+# writes a small deterministic artifact in milliseconds.
+add_executable(triax-fake-stage pipeline/fake_stage.cpp)
+target_link_libraries(triax-fake-stage PRIVATE triax_io)
+add_dependencies(pipeline_test triax-fake-stage)
+target_compile_definitions(pipeline_test PRIVATE TRIAX_FAKE_STAGE="$<TARGET_FILE:triax-fake-stage>")

@@ -1,6 +1,7 @@
 # lib/io: configuration (YAML + --set), HDF5 artifacts, sphere CSV, hashes,
 # and the conventions every program's main shares.
 add_library(triax_io
+  artifact_values.cpp
   checkpoint_file.cpp
   config.cpp
   content_hash.cpp

@@ -3,13 +3,25 @@
 # programs and hashes files (io only, for InputError, hashes and config).
 add_library(triax_pipeline
   canonical_yaml.cpp
+  commands.cpp
+  config_diff.cpp
   config_overlay.cpp
+  executor.cpp
+  golden.cpp
+  golden_file.cpp
+  launcher.cpp
+  lock_file.cpp
   pipeline_file.cpp
   plan.cpp
   plan_dot.cpp
   plan_expansion.cpp
+  program_lookup.cpp
+  run_key.cpp
   scalar_number.cpp
   stage_order.cpp
+  status.cpp
+  store.cpp
+  store_lock.cpp
   substitution.cpp
   yaml_source.cpp
 )

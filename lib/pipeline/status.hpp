@@ -1,0 +1,60 @@
+#pragma once
+// Is a run fresh, and if not, why: the one staleness decision, shared by
+// `triax run` (what to execute), `triax status` (what to explain) and
+// `triax check` / `triax bless` (which outputs to read). Like
+// `ninja -d explain`, every answer carries its reasons.
+#include <string>
+#include <vector>
+
+#include "pipeline/lock_file.hpp"
+#include "pipeline/plan.hpp"
+#include "pipeline/program_lookup.hpp"
+#include "pipeline/run_key.hpp"
+#include "pipeline/store.hpp"
+
+namespace triax::pipeline {
+
+enum class RunState {
+  fresh,      // runs/KEY/out.h5 is in the store with the hash recorded for it
+  stale,      // the lock file records this run under another key: reasons say what changed
+  missing,    // never run, or its output is not in the store
+  failed,     // the last attempt at this key failed: `log` is its log
+  corrupted,  // runs/KEY/out.h5 is there but its hash is not the recorded one
+  waiting,    // an input is not fresh, so this run's key is not known yet
+};
+
+struct RunStatus {
+  std::string id;
+  RunState state = RunState::missing;
+  RunKey key;               // key.key empty while waiting
+  std::string output_hash;  // fresh: the output's hash
+  std::vector<std::string> reasons;  // why not fresh (also for waiting: what is known to have changed)
+  std::string log;          // failed: the log of the failed attempt
+};
+
+// The decision for `run` with its current key. Fresh when runs/KEY/out.h5
+// hashes to what the lock file records for this run under KEY, or (when
+// the lock records it under another key, or not at all) to the store
+// entry's output.hash. Hashes the output file.
+RunStatus assess_run(const PlannedRun& run, const RunKey& key, const Store& store, const LockFile& lock);
+
+// What differs between the lock file's entry for `run` and its current key
+// components: "program triax-shear changed", "config changed
+// (shear.confining_pressure_kpa: 100 -> 200)", "input consolidate[f=0.2]
+// changed". Inputs are compared only when compare_inputs (a waiting run's
+// input hashes are not known).
+std::vector<std::string> changes_since(const LockEntry& entry, const PlannedRun& run, const RunKey& key,
+                                       const Store& store, bool compare_inputs);
+
+// The status of every run in `ids` (plan order, inputs before readers, as
+// runs_for_targets gives), each key computed from its inputs' current
+// outputs; a run reading a non-fresh input is waiting.
+std::vector<RunStatus> survey(const Plan& plan, const std::vector<std::string>& ids, const Store& store,
+                              const LockFile& lock, ProgramIdentities& programs);
+
+// "fresh", "stale: config changed (a: 1 -> 2); program triax-shear changed",
+// "missing", "failed (log: PATH)", "corrupted: output hash differs from the
+// lock file", "waits for consolidate[f=0.2]".
+std::string describe(const RunStatus& status);
+
+}  // namespace triax::pipeline

@@ -1,0 +1,101 @@
+// triax-fake-stage: a stand-in for a stage program in the runner's tests.
+// Takes what the runner gives every stage (--config FILE [--in A.h5 ...]
+// --out OUT.h5 --threads N [--quiet]) and writes, in milliseconds, an
+// artifact that is a deterministic function of its configuration and its
+// inputs' bytes:
+//   /@value         fake.value + the sum of the inputs' /@value
+//   /@label         "fake" (a string: not a quantity)
+//   /series         [value, 2 value, 3 value], with attribute scale = value
+// and, beside it, OUT.run.yaml (not deterministic: its pid). Keys:
+//   fake.value (1), fake.comment (changes the key, not the output),
+//   fake.sleep_seconds (0), fake.fail (false: true exits 2 after a few log lines).
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dem/input_error.hpp"
+#include "io/config.hpp"
+#include "io/program.hpp"
+#include "io/stage_run.hpp"
+#include "io/state_file.hpp"
+#include "io/text_file.hpp"
+
+namespace {
+
+struct Options {
+  std::optional<std::string> config;
+  std::vector<std::string> inputs;
+  std::string out;
+  int threads = 0;
+  bool quiet = false;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int k = 1; k < argc; ++k) {
+    const std::string word = argv[k];
+    const auto value = [&] {
+      if (k + 1 >= argc) throw triax::InputError(word + " needs a value");
+      return std::string(argv[++k]);
+    };
+    if (word == "--config") {
+      o.config = value();
+    } else if (word == "--in") {
+      while (k + 1 < argc && std::string(argv[k + 1]).rfind("--", 0) != 0) o.inputs.emplace_back(argv[++k]);
+    } else if (word == "--out") {
+      o.out = value();
+    } else if (word == "--threads") {
+      o.threads = std::stoi(value());
+    } else if (word == "--quiet") {
+      o.quiet = true;
+    } else {
+      throw triax::InputError("unknown option " + word);
+    }
+  }
+  if (o.out.empty()) throw triax::InputError("--out is required");
+  return o;
+}
+
+int run(const Options& o) {
+  namespace io = triax::io;
+  io::Config config = io::load_config(o.config, {});
+  const io::Range any{-INFINITY, INFINITY, false, false};
+  const double value = config.get_double("fake.value", 1.0, any);
+  config.get_string("fake.comment", "");
+  const double sleep_seconds = config.get_double("fake.sleep_seconds", 0.0, io::Range{0.0, 60.0});
+  const bool fail = config.get_bool("fake.fail", false);
+  config.require_all_used();
+  if (!o.quiet) std::cerr << "triax-fake-stage: value " << value << ", " << o.inputs.size() << " input(s)\n";
+  if (sleep_seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep_seconds));
+  if (fail) {
+    for (int line = 1; line <= 12; ++line) std::cerr << "triax-fake-stage: progress line " << line << "\n";
+    throw triax::InputError("fake.fail is true: failing on purpose");
+  }
+  double total = value;
+  for (const std::string& input : o.inputs) total += io::read_double_attribute(input, "/", "value");
+  // Provenance as a stage's: only what determines the output (not
+  // fake.comment, not the thread count).
+  io::Provenance provenance{"triax-fake-stage", "test", "fake: {value: " + std::to_string(value) + "}\n", {}};
+  for (const std::string& input : o.inputs) provenance.input_hashes.push_back(io::file_hash(input));
+  io::ArtifactWriter writer(o.out, provenance);
+  writer.set_attribute("/", "value", total);
+  writer.set_attribute("/", "label", "fake");
+  writer.write_doubles("/series", {3}, {total, 2 * total, 3 * total}, "1");
+  writer.set_attribute("/series", "scale", total);
+  writer.commit();
+  io::write_text_atomically(io::run_record_path_for(o.out),
+                            "pid: " + std::to_string(::getpid()) + "\nthreads: " + std::to_string(o.threads) + "\n");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return triax::io::run_program("triax-fake-stage", [&] { return run(parse(argc, argv)); });
+}

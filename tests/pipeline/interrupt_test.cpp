@@ -1,0 +1,117 @@
+// A runner that is killed or stopped keeps every finished run and leaves
+// nothing half-written in the store; two runners never share one store.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <sstream>
+#include <thread>
+
+#include "pipeline/commands.hpp"
+#include "runner_test_support.hpp"
+
+namespace triax::pipeline {
+namespace {
+
+using testing::contains;
+using testing::Ids;
+using testing::RunnerTest;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+class InterruptTest : public RunnerTest {
+ protected:
+  // Starts `run_pipeline` in a child process (a runner of its own) and
+  // returns its pid.
+  pid_t start_runner() {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      std::ostringstream log;
+      int code = 1;
+      try {
+        code = run_pipeline(plan_, Workspace{store_root(), lookup()}, 1, {}, log);
+      } catch (...) {
+      }
+      _exit(code);
+    }
+    return pid;
+  }
+  // Waits up to 5 s for `done`.
+  template <typename Condition>
+  bool eventually(Condition done) {
+    const auto until = Clock::now() + std::chrono::seconds(5);
+    while (Clock::now() < until) {
+      if (done()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
+  // consolidate sleeps: a runner is caught while it runs.
+  void make_consolidate_slow() { set_config("consolidate", testing::fake_config(2, "  sleep_seconds: 30\n")); }
+  // consolidate's program has started (its first log line is out).
+  bool consolidate_running() {
+    const std::vector<std::string> running = dir_entries("tmp");
+    return running.size() == 1 &&
+           contains(testing::read_text(store_root() + "/tmp/" + running[0] + "/log.txt"), "triax-fake-stage: value 2");
+  }
+};
+
+TEST_F(InterruptTest, AKilledRunnerKeepsEveryFinishedRunAndTheNextRunRedoesOnlyTheRest) {
+  make_consolidate_slow();
+  const pid_t runner = start_runner();
+  ASSERT_TRUE(eventually([&] { return consolidate_running(); }));
+  kill(runner, SIGKILL);
+  int status = 0;
+  waitpid(runner, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+
+  // pack finished and is recorded; nothing of consolidate is in runs/.
+  EXPECT_EQ(lock().runs.size(), 1u);
+  EXPECT_EQ(dir_entries("runs"), Ids{key_of("pack")});
+  // The stage program died with its runner (PR_SET_PDEATHSIG): the store is free.
+  set_config("consolidate", testing::fake_config(2));
+  const ExecutionSummary rerun = run();
+  EXPECT_EQ(rerun.ids(Outcome::fresh), Ids{"pack"}) << log_;
+  EXPECT_EQ(rerun.count(Outcome::ran), 5u);
+  EXPECT_EQ(dir_entries("tmp"), Ids{});  // the killed run's directory is gone
+}
+
+TEST_F(InterruptTest, SigtermStopsTheRunningProgramsKeepsNothingOfThemAndExits130) {
+  make_consolidate_slow();
+  const pid_t runner = start_runner();
+  ASSERT_TRUE(eventually([&] { return consolidate_running(); }));
+  const auto sent = Clock::now();
+  kill(runner, SIGTERM);
+  int status = 0;
+  waitpid(runner, &status, 0);
+  EXPECT_LT(Clock::now() - sent, std::chrono::seconds(3));  // not the 30 s of the sleep
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(dir_entries("runs"), Ids{key_of("pack")});
+  EXPECT_EQ(dir_entries("tmp"), Ids{});
+  EXPECT_EQ(status_of("pack"), "fresh");
+  EXPECT_EQ(status_of("consolidate"), "missing");
+}
+
+TEST_F(InterruptTest, ASecondRunnerOnALockedStoreSaysWhoHasItAndDoesNotWait) {
+  const StoreLock held(store_root());
+  std::ostringstream log;
+  try {
+    run_pipeline(plan_, Workspace{store_root(), lookup()}, 1, {}, log);
+    FAIL() << "no StoreBusy";
+  } catch (const StoreBusy& busy) {
+    EXPECT_EQ(std::string(busy.what()), "the store " + store_root() + " is in use by another triax (pid " +
+                                            std::to_string(getpid()) + "); wait for it or use --store");
+  }
+  EXPECT_EQ(dir_entries("runs"), Ids{});
+}
+
+TEST_F(InterruptTest, TheStoreLockIsFreeAgainWhenItsHolderEnds) {
+  { const StoreLock first(store_root()); }
+  EXPECT_NO_THROW(StoreLock second(store_root()));
+}
+
+}  // namespace
+}  // namespace triax::pipeline
