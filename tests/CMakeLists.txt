@@ -60,6 +60,7 @@ triax_test(stage_test
 set(TRIAX_TEST_LIBS triax_pipeline)
 triax_test(pipeline_test
   pipeline/canonical_yaml_test.cpp
+  pipeline/cli_test.cpp
   pipeline/config_overlay_test.cpp
   pipeline/executor_test.cpp
   pipeline/golden_test.cpp
@@ -75,5 +76,6 @@ triax_test(pipeline_test
 # writes a small deterministic artifact in milliseconds.
 add_executable(triax-fake-stage pipeline/fake_stage.cpp)
 target_link_libraries(triax-fake-stage PRIVATE triax_io)
-add_dependencies(pipeline_test triax-fake-stage)
-target_compile_definitions(pipeline_test PRIVATE TRIAX_FAKE_STAGE="$<TARGET_FILE:triax-fake-stage>")
+add_dependencies(pipeline_test triax-fake-stage triax)
+target_compile_definitions(pipeline_test PRIVATE TRIAX_FAKE_STAGE="$<TARGET_FILE:triax-fake-stage>"
+                                                 TRIAX_RUNNER="$<TARGET_FILE:triax>")
