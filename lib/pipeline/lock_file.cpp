@@ -71,7 +71,9 @@ std::string lock_file_text(const LockFile& lock) {
     yaml << YAML::Key << "program" << YAML::Value << entry.program;
     yaml << YAML::Key << "program_hash" << YAML::Value << YAML::DoubleQuoted << entry.program_hash;
     yaml << YAML::Key << "config_hash" << YAML::Value << YAML::DoubleQuoted << entry.config_hash;
-    yaml << YAML::Key << "inputs" << YAML::Value << YAML::BeginSeq;
+    yaml << YAML::Key << "inputs" << YAML::Value;
+    if (entry.inputs.empty()) yaml << YAML::Flow;  // `inputs: []`
+    yaml << YAML::BeginSeq;
     for (const InputHash& input : entry.inputs)
       yaml << YAML::BeginMap << YAML::Key << "id" << YAML::Value << input.id << YAML::Key << "output" << YAML::Value
            << YAML::DoubleQuoted << input.output << YAML::EndMap;

@@ -17,6 +17,36 @@ namespace fs = std::filesystem;
 
 class ExecutorTest : public RunnerTest {};
 
+// A launcher without processes: each command "runs" until wait() takes it,
+// oldest first, and writes an out.h5 naming its arguments.
+class FakeLauncher : public Launcher {
+ public:
+  int start(const Command& command) override {
+    commands.push_back(command);
+    configs.push_back(testing::read_text(command.working_directory + "/config.yaml"));
+    running_.push_back(static_cast<int>(commands.size()) - 1);
+    most_at_once = std::max(most_at_once, running_.size());
+    return running_.back();
+  }
+  std::optional<ProcessExit> wait() override {
+    const int handle = running_.front();
+    running_.erase(running_.begin());
+    std::string text;
+    for (const std::string& word : commands[handle].arguments) text += word + " ";
+    std::ofstream(commands[handle].working_directory + "/out.h5") << text;
+    return ProcessExit{handle, 0, "exit 0"};
+  }
+  void stop_all() override {}
+  std::size_t running() const override { return running_.size(); }
+
+  std::vector<Command> commands;
+  std::vector<std::string> configs;  // what each was given with --config
+  std::size_t most_at_once = 0;
+
+ private:
+  std::vector<int> running_;
+};
+
 TEST_F(ExecutorTest, FirstRunRunsEverythingInPlanOrderAndSecondRunsNothing) {
   const ExecutionSummary first = run();
   EXPECT_EQ(first.ids(Outcome::ran), all_ids()) << log_;
@@ -30,6 +60,28 @@ TEST_F(ExecutorTest, FirstRunRunsEverythingInPlanOrderAndSecondRunsNothing) {
   EXPECT_EQ(second.ids(Outcome::fresh), all_ids());
   EXPECT_TRUE(contains(log_, "[3/6] shear[p=100] fresh")) << log_;
   EXPECT_EQ(summary_text(second), "0 ran, 6 fresh, 0 failed, 0 blocked");
+}
+
+TEST_F(ExecutorTest, IndependentRunsStartTogetherUpToTheJobLimitWithInputsInOrder) {
+  FakeLauncher launcher;
+  ProgramIdentities programs(lookup());
+  ExecutionSettings settings;
+  settings.jobs = 2;
+  settings.threads_per_run = 3;
+  const Store s = store();
+  const ExecutionSummary summary = execute(plan_, all_ids(), s, lock_path(), programs, launcher, settings);
+  EXPECT_EQ(summary.count(Outcome::ran), 6u);
+  EXPECT_EQ(launcher.most_at_once, 2u);
+  ASSERT_EQ(launcher.commands.size(), 6u);
+  // pack and other first (both ready), then consolidate, then both shears at once, then fit.
+  EXPECT_EQ(launcher.configs[1], planned("other").config_yaml);
+  EXPECT_EQ(launcher.configs[3], planned("shear[p=100]").config_yaml);
+  EXPECT_EQ(launcher.configs[4], planned("shear[p=200]").config_yaml);
+  const Command& fit = launcher.commands[5];
+  EXPECT_EQ(fit.program, (dir_ / "bin" / "triax-fake-stage").string());
+  EXPECT_EQ(fit.arguments, (Ids{"--config", "config.yaml", "--in", output_of("shear[p=100]"), output_of("shear[p=200]"),
+                                "--out", "out.h5", "--threads", "3"}));
+  EXPECT_EQ(fit.log_path, fit.working_directory + "/log.txt");
 }
 
 TEST_F(ExecutorTest, StoreEntriesHoldTheOutputItsSidecarsConfigLogAndHashAndAreNamed) {
