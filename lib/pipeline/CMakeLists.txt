@@ -17,6 +17,7 @@ add_library(triax_pipeline
   plan_expansion.cpp
   program_lookup.cpp
   run_key.cpp
+  runs_file.cpp
   scalar_number.cpp
   stage_order.cpp
   status.cpp

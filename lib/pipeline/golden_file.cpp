@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "io/text_file.hpp"
+#include "pipeline/runs_file.hpp"
 #include "pipeline/scalar_number.hpp"
-#include "pipeline/yaml_source.hpp"
 
 namespace triax::pipeline {
 namespace {
@@ -43,59 +43,41 @@ std::string number_text(double value) {
 
 GoldenFile read_golden_file(const std::string& path) {
   GoldenFile golden;
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) return golden;
-  const SourceLocation file_at{path, 0, 0};
-  const SourceNode root{load_yaml_file(path, file_at), path};
-  const std::vector<MapEntry> top = map_entries(root, file_at, "the golden file");
-  require_known_keys(top, {"runs"});
-  for (const MapEntry& runs : top) {
-    for (const MapEntry& run : map_entries(runs.value, runs.key_at, "runs")) {
-      const std::string where = "runs." + run.key;
-      const std::vector<MapEntry> fields = map_entries(run.value, run.key_at, where);
-      require_known_keys(fields, {"output", "quantities"});
-      GoldenRun entry;
-      for (const MapEntry& field : fields) {
-        if (field.key == "output") {
-          entry.output = scalar_text(field.value, field.key_at, where + ".output", "a hash");
-          continue;
-        }
-        for (const MapEntry& quantity : map_entries(field.value, field.key_at, where + ".quantities"))
-          entry.quantities[quantity.key] =
-              values_of(quantity.value, quantity.key_at, where + ".quantities." + quantity.key);
+  for (const RunsFileEntry& run : read_runs_file(path, "the golden file", {"output", "quantities"})) {
+    const std::string where = "runs." + run.id;
+    GoldenRun entry;
+    for (const MapEntry& field : run.fields) {
+      if (field.key == "output") {
+        entry.output = scalar_text(field.value, field.key_at, where + ".output", "a hash");
+        continue;
       }
-      if (entry.output.empty()) fail(run.key_at, where + ".output is missing");
-      golden.runs[run.key] = std::move(entry);
+      for (const MapEntry& quantity : map_entries(field.value, field.key_at, where + ".quantities"))
+        entry.quantities[quantity.key] = values_of(quantity.value, quantity.key_at, where + ".quantities." + quantity.key);
     }
+    if (entry.output.empty()) fail(run.at, where + ".output is missing");
+    golden.runs[run.id] = std::move(entry);
   }
   return golden;
 }
 
 std::string golden_file_text(const GoldenFile& golden) {
-  YAML::Emitter yaml;
-  yaml << YAML::Comment("blessed by `triax bless`: the reference `triax check` compares with") << YAML::Newline;
-  yaml << YAML::BeginMap << YAML::Key << "runs" << YAML::Value << YAML::BeginMap;
-  for (const auto& [id, run] : golden.runs) {
-    yaml << YAML::Key << id << YAML::Value << YAML::BeginMap;
-    yaml << YAML::Key << "output" << YAML::Value << YAML::DoubleQuoted << run.output;
-    if (!run.quantities.empty()) {
-      yaml << YAML::Key << "quantities" << YAML::Value << YAML::BeginMap;
-      for (const auto& [name, values] : run.quantities) {
-        yaml << YAML::Key << name << YAML::Value;
-        if (values.size() == 1) {
-          yaml << number_text(values.front());
-          continue;
-        }
-        yaml << YAML::Flow << YAML::BeginSeq;
-        for (const double v : values) yaml << number_text(v);
-        yaml << YAML::EndSeq;
-      }
-      yaml << YAML::EndMap;
-    }
-    yaml << YAML::EndMap;
-  }
-  yaml << YAML::EndMap << YAML::EndMap;
-  return std::string(yaml.c_str()) + "\n";
+  return runs_file_text("blessed by `triax bless`: the reference `triax check` compares with", golden.runs,
+                        [](YAML::Emitter& yaml, const GoldenRun& run) {
+                          yaml << YAML::Key << "output" << YAML::Value << YAML::DoubleQuoted << run.output;
+                          if (run.quantities.empty()) return;
+                          yaml << YAML::Key << "quantities" << YAML::Value << YAML::BeginMap;
+                          for (const auto& [name, values] : run.quantities) {
+                            yaml << YAML::Key << name << YAML::Value;
+                            if (values.size() == 1) {
+                              yaml << number_text(values.front());
+                              continue;
+                            }
+                            yaml << YAML::Flow << YAML::BeginSeq;
+                            for (const double v : values) yaml << number_text(v);
+                            yaml << YAML::EndSeq;
+                          }
+                          yaml << YAML::EndMap;
+                        });
 }
 
 void write_golden_file(const std::string& path, const GoldenFile& golden) {

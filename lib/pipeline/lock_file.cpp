@@ -4,7 +4,7 @@
 #include <map>
 
 #include "io/text_file.hpp"
-#include "pipeline/yaml_source.hpp"
+#include "pipeline/runs_file.hpp"
 
 namespace triax::pipeline {
 
@@ -14,75 +14,62 @@ std::string lock_path_for(const Plan& plan) {
 
 LockFile read_lock_file(const std::string& path) {
   LockFile lock;
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) return lock;
-  const SourceLocation file_at{path, 0, 0};
-  const SourceNode root{load_yaml_file(path, file_at), path};
-  const std::vector<MapEntry> top = map_entries(root, file_at, "the lock file");
-  require_known_keys(top, {"runs"});
-  for (const MapEntry& runs : top) {
-    for (const MapEntry& run : map_entries(runs.value, runs.key_at, "runs")) {
-      const std::string where = "runs." + run.key;
-      const std::vector<MapEntry> fields = map_entries(run.value, run.key_at, where);
-      require_known_keys(fields, {"key", "program", "program_hash", "config_hash", "inputs", "output"});
-      LockEntry entry;
-      std::map<std::string, std::string*> text = {{"key", &entry.key},
-                                                  {"program", &entry.program},
-                                                  {"program_hash", &entry.program_hash},
-                                                  {"config_hash", &entry.config_hash},
-                                                  {"output", &entry.output}};
-      for (const MapEntry& field : fields) {
-        if (field.key != "inputs") {
-          *text.at(field.key) = scalar_text(field.value, field.key_at, where + "." + field.key, "a string");
-          text.erase(field.key);
-          continue;
-        }
-        if (field.value.node.IsNull()) continue;
-        if (!field.value.node.IsSequence())
-          fail(field.value_at(), where + ".inputs must be a list of {id, output}, not " + show(field.value.node));
-        for (const YAML::Node& item : field.value.node) {
-          const SourceNode input{item, path};
-          const std::vector<MapEntry> parts = map_entries(input, field.key_at, where + ".inputs[]");
-          require_known_keys(parts, {"id", "output"});
-          InputHash hash;
-          for (const MapEntry& part : parts)
-            (part.key == "id" ? hash.id : hash.output) =
-                scalar_text(part.value, part.key_at, where + ".inputs[]." + part.key, "a string");
-          if (hash.id.empty() || hash.output.empty())
-            fail(input.where(field.key_at), where + ".inputs[] needs both id and output");
-          entry.inputs.push_back(hash);
-        }
+  for (const RunsFileEntry& run :
+       read_runs_file(path, "the lock file", {"key", "program", "program_hash", "config_hash", "inputs", "output"})) {
+    const std::string where = "runs." + run.id;
+    LockEntry entry;
+    std::map<std::string, std::string*> text = {{"key", &entry.key},
+                                                {"program", &entry.program},
+                                                {"program_hash", &entry.program_hash},
+                                                {"config_hash", &entry.config_hash},
+                                                {"output", &entry.output}};
+    for (const MapEntry& field : run.fields) {
+      if (field.key != "inputs") {
+        *text.at(field.key) = scalar_text(field.value, field.key_at, where + "." + field.key, "a string");
+        text.erase(field.key);
+        continue;
       }
-      if (!text.empty()) fail(run.key_at, where + "." + text.begin()->first + " is missing");
-      lock.runs[run.key] = std::move(entry);
+      if (field.value.node.IsNull()) continue;
+      if (!field.value.node.IsSequence())
+        fail(field.value_at(), where + ".inputs must be a list of {id, output}, not " + show(field.value.node));
+      for (const YAML::Node& item : field.value.node) {
+        const SourceNode input{item, path};
+        const std::vector<MapEntry> parts = map_entries(input, field.key_at, where + ".inputs[]");
+        require_known_keys(parts, {"id", "output"});
+        InputHash hash;
+        for (const MapEntry& part : parts)
+          (part.key == "id" ? hash.id : hash.output) =
+              scalar_text(part.value, part.key_at, where + ".inputs[]." + part.key, "a string");
+        if (hash.id.empty() || hash.output.empty())
+          fail(input.where(field.key_at), where + ".inputs[] needs both id and output");
+        entry.inputs.push_back(hash);
+      }
     }
+    if (!text.empty()) fail(run.at, where + "." + text.begin()->first + " is missing");
+    lock.runs[run.id] = std::move(entry);
   }
   return lock;
 }
 
 std::string lock_file_text(const LockFile& lock) {
   // Hashes double-quoted: an all-digit one must stay a string to every reader.
-  YAML::Emitter yaml;
-  yaml << YAML::Comment("written by `triax run`: what every finished run was made of; commit it") << YAML::Newline;
-  yaml << YAML::BeginMap << YAML::Key << "runs" << YAML::Value << YAML::BeginMap;
-  for (const auto& [id, entry] : lock.runs) {
-    yaml << YAML::Key << id << YAML::Value << YAML::BeginMap;
-    yaml << YAML::Key << "key" << YAML::Value << YAML::DoubleQuoted << entry.key;
-    yaml << YAML::Key << "program" << YAML::Value << entry.program;
-    yaml << YAML::Key << "program_hash" << YAML::Value << YAML::DoubleQuoted << entry.program_hash;
-    yaml << YAML::Key << "config_hash" << YAML::Value << YAML::DoubleQuoted << entry.config_hash;
-    yaml << YAML::Key << "inputs" << YAML::Value;
-    if (entry.inputs.empty()) yaml << YAML::Flow;  // `inputs: []`
-    yaml << YAML::BeginSeq;
-    for (const InputHash& input : entry.inputs)
-      yaml << YAML::BeginMap << YAML::Key << "id" << YAML::Value << input.id << YAML::Key << "output" << YAML::Value
-           << YAML::DoubleQuoted << input.output << YAML::EndMap;
-    yaml << YAML::EndSeq;
-    yaml << YAML::Key << "output" << YAML::Value << YAML::DoubleQuoted << entry.output;
-    yaml << YAML::EndMap;
-  }
-  yaml << YAML::EndMap << YAML::EndMap;
-  return std::string(yaml.c_str()) + "\n";
+  return runs_file_text("written by `triax run`: what every finished run was made of; commit it", lock.runs,
+                        [](YAML::Emitter& yaml, const LockEntry& entry) {
+                          yaml << YAML::Key << "key" << YAML::Value << YAML::DoubleQuoted << entry.key;
+                          yaml << YAML::Key << "program" << YAML::Value << entry.program;
+                          yaml << YAML::Key << "program_hash" << YAML::Value << YAML::DoubleQuoted
+                               << entry.program_hash;
+                          yaml << YAML::Key << "config_hash" << YAML::Value << YAML::DoubleQuoted
+                               << entry.config_hash;
+                          yaml << YAML::Key << "inputs" << YAML::Value;
+                          if (entry.inputs.empty()) yaml << YAML::Flow;  // `inputs: []`
+                          yaml << YAML::BeginSeq;
+                          for (const InputHash& input : entry.inputs)
+                            yaml << YAML::BeginMap << YAML::Key << "id" << YAML::Value << input.id << YAML::Key
+                                 << "output" << YAML::Value << YAML::DoubleQuoted << input.output << YAML::EndMap;
+                          yaml << YAML::EndSeq;
+                          yaml << YAML::Key << "output" << YAML::Value << YAML::DoubleQuoted << entry.output;
+                        });
 }
 
 void write_lock_file(const std::string& path, const LockFile& lock) {

@@ -15,12 +15,8 @@
 #error "TRIAX_RUNNER (the path of triax) must be defined by tests/CMakeLists.txt"
 #endif
 
-namespace triax::pipeline {
+namespace triax::pipeline::testing {
 namespace {
-
-namespace fs = std::filesystem;
-using testing::contains;
-using testing::read_text;
 
 // a, then b at two values reading a; b's value is checked within 0.5.
 const char* const kPipeline = R"(description: the runner's CLI test
@@ -139,4 +135,4 @@ TEST_F(CliTest, GraphPrintsDot) {
 }
 
 }  // namespace
-}  // namespace triax::pipeline
+}  // namespace triax::pipeline::testing

@@ -7,13 +7,8 @@
 #include "io/state_file.hpp"
 #include "runner_test_support.hpp"
 
-namespace triax::pipeline {
+namespace triax::pipeline::testing {
 namespace {
-
-using testing::contains;
-using testing::Ids;
-using testing::RunnerTest;
-namespace fs = std::filesystem;
 
 class ExecutorTest : public RunnerTest {};
 
@@ -253,4 +248,4 @@ TEST_F(ExecutorTest, AMissingProgramIsReportedBeforeAnythingRuns) {
 }
 
 }  // namespace
-}  // namespace triax::pipeline
+}  // namespace triax::pipeline::testing

@@ -9,13 +9,8 @@
 #include "pipeline/golden_file.hpp"
 #include "runner_test_support.hpp"
 
-namespace triax::pipeline {
+namespace triax::pipeline::testing {
 namespace {
-
-using testing::contains;
-using testing::Ids;
-using testing::RunnerTest;
-namespace fs = std::filesystem;
 
 class GoldenTest : public RunnerTest {
  protected:
@@ -176,4 +171,4 @@ TEST_F(GoldenTest, AMalformedGoldenFileIsNamedWithItsLine) {
 }
 
 }  // namespace
-}  // namespace triax::pipeline
+}  // namespace triax::pipeline::testing

@@ -12,13 +12,9 @@
 #include "pipeline/commands.hpp"
 #include "runner_test_support.hpp"
 
-namespace triax::pipeline {
+namespace triax::pipeline::testing {
 namespace {
 
-using testing::contains;
-using testing::Ids;
-using testing::RunnerTest;
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 class InterruptTest : public RunnerTest {
@@ -114,4 +110,4 @@ TEST_F(InterruptTest, TheStoreLockIsFreeAgainWhenItsHolderEnds) {
 }
 
 }  // namespace
-}  // namespace triax::pipeline
+}  // namespace triax::pipeline::testing

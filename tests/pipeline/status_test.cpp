@@ -8,13 +8,8 @@
 #include "pipeline/config_diff.hpp"
 #include "runner_test_support.hpp"
 
-namespace triax::pipeline {
+namespace triax::pipeline::testing {
 namespace {
-
-using testing::contains;
-using testing::Ids;
-using testing::RunnerTest;
-namespace fs = std::filesystem;
 
 class StatusTest : public RunnerTest {};
 
@@ -72,4 +67,4 @@ TEST_F(StatusTest, TheCommandPrintsOneAlignedLinePerRunAndACount) {
 }
 
 }  // namespace
-}  // namespace triax::pipeline
+}  // namespace triax::pipeline::testing

@@ -7,13 +7,8 @@
 #include "pipeline/run_key.hpp"
 #include "runner_test_support.hpp"
 
-namespace triax::pipeline {
+namespace triax::pipeline::testing {
 namespace {
-
-using testing::contains;
-using testing::Ids;
-using testing::RunnerTest;
-namespace fs = std::filesystem;
 
 TEST(RunKeyTest, EveryComponentChangesTheKeyAndEqualComponentsGiveEqualKeys) {
   const RunKey base = make_run_key("p1", "a: 1\n", {{"x", "h1"}});
@@ -77,4 +72,4 @@ TEST_F(LockFileTest, AStoreEntryReplacesAnIncompleteOneInOneMove) {
 }
 
 }  // namespace
-}  // namespace triax::pipeline
+}  // namespace triax::pipeline::testing
