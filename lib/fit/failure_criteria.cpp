@@ -101,7 +101,18 @@ FailureCriteriaFit fit_failure_criteria(std::vector<Peak> input, const FitSettin
   FailureCriteriaFit out;
   out.peaks = sorted_peaks(std::move(input));
   const std::vector<FinesGroup> groups = group_by_fines_content(out.peaks, settings.fines_content_tolerance);
-  for (const FinesGroup& g : groups) out.eq9.push_back(fit_eq9(out.peaks, g, settings.fines_content_tolerance));
+  const bool skip = settings.undetermined == Undetermined::skip;
+  for (const FinesGroup& g : groups) {
+    if (!skip) {
+      out.eq9.push_back(fit_eq9(out.peaks, g, settings.fines_content_tolerance));
+      continue;
+    }
+    try {
+      out.eq9.push_back(fit_eq9(out.peaks, g, settings.fines_content_tolerance));
+    } catch (const InputError& e) {
+      out.eq9_undetermined.push_back({g, e.what()});
+    }
+  }
   if (out.eq9.size() >= 2) out.trends = trends_of(out.eq9);
 
   std::ostringstream why;
@@ -117,14 +128,24 @@ FailureCriteriaFit fit_failure_criteria(std::vector<Peak> input, const FitSettin
     return out;
   }
 
-  // Two starts, both from the data: the Eq. 9 fits' trends, and a scan of
-  // the decay at the ends of the f_c range; the better solution is kept.
+  // Two starts, both from the data: the Eq. 9 fits' trends (the determined
+  // groups', when two or more), and a scan of the decay at the ends of the
+  // f_c range; the better solution is kept.
   std::vector<std::array<double, 5>> starts;
   std::vector<Eq9Point> points;
   for (const Eq9Fit& g : out.eq9) points.push_back({g.group.fines_content, g.fit.values[Eq9::p1_kpa]});
   if (const auto from_eq9 = eq10_start_from_eq9(out.peaks, points)) starts.push_back(*from_eq9);
   starts.push_back(eq10_start_by_scan(out.peaks));
-  out.eq10 = least_squares_eq10(out.peaks, starts, "Eq. 10 (" + std::to_string(out.peaks.size()) + " peaks)");
+  const std::string what = "Eq. 10 (" + std::to_string(out.peaks.size()) + " peaks)";
+  if (!skip || settings.require_eq10) {
+    out.eq10 = least_squares_eq10(out.peaks, starts, what);
+    return out;
+  }
+  try {
+    out.eq10 = least_squares_eq10(out.peaks, starts, what);
+  } catch (const InputError& e) {
+    out.eq10_skipped = e.what();
+  }
   return out;
 }
 

@@ -11,6 +11,13 @@
 //   - Eq. 10: at least 2 fines contents and more than 5 peaks. With a
 //     single fines content Eq. 10 is skipped (the reason is recorded and
 //     the stage warns), unless FitSettings::require_eq10, which refuses.
+//
+// With FitSettings::undetermined == skip (fit.undetermined: skip; for a
+// half-finished study or a smoke test) nothing of that is refused: an Eq. 9
+// group whose fit would throw an InputError is recorded in eq9_undetermined
+// with the message as its reason, the trends are over the determined
+// groups, and an Eq. 10 that cannot be fitted is skipped with its reason in
+// eq10_skipped (unless require_eq10). Even a fit of nothing is a result.
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,9 +28,16 @@
 
 namespace triax::fit {
 
+// fit.undetermined: what a fit the data do not determine is.
+enum class Undetermined {
+  error,  // an InputError (the default: a study must determine its fits)
+  skip,   // recorded with its reason, the rest fitted
+};
+
 struct FitSettings {
-  double fines_content_tolerance = 0.01;  // fit.fines_content_tolerance
-  bool require_eq10 = false;              // fit.require_eq10
+  double fines_content_tolerance = 0.01;          // fit.fines_content_tolerance
+  bool require_eq10 = false;                      // fit.require_eq10
+  Undetermined undetermined = Undetermined::error;  // fit.undetermined
 };
 
 struct Eq9Fit {
@@ -41,10 +55,17 @@ struct Eq9Trends {
   bool eta0_increasing = false;
 };
 
+// An Eq. 9 group the data do not determine (Undetermined::skip only).
+struct Eq9Undetermined {
+  FinesGroup group;    // as in Eq9Fit
+  std::string reason;  // the InputError's message
+};
+
 struct FailureCriteriaFit {
   std::vector<Peak> peaks;  // sorted_peaks() of the input
-  std::vector<Eq9Fit> eq9;  // ascending fines content
-  std::optional<Eq9Trends> trends;    // with two or more fines contents
+  std::vector<Eq9Fit> eq9;  // the determined groups, ascending fines content
+  std::vector<Eq9Undetermined> eq9_undetermined;  // the others, ascending fines content (skip mode)
+  std::optional<Eq9Trends> trends;    // with two or more determined fines contents
   std::optional<LeastSquaresFit> eq10;
   std::string eq10_skipped;  // why eq10 is absent; empty when it is there
 };

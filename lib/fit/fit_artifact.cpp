@@ -35,7 +35,9 @@ void write_fit(io::ArtifactWriter& writer, const std::string& group, const Least
 
 void write_fit_artifact(io::ArtifactWriter& writer, const FailureCriteriaFit& fit) {
   const std::size_t n = fit.peaks.size();
-  std::vector<double> group_of(n), eq9_residual(n), eq10_residual(n, std::numeric_limits<double>::quiet_NaN());
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  // Peaks of an undetermined group (fit.undetermined = skip): group -1, no Eq. 9 residual.
+  std::vector<double> group_of(n, -1.0), eq9_residual(n, kNaN), eq10_residual(n, kNaN);
   for (std::size_t g = 0; g < fit.eq9.size(); ++g)
     for (std::size_t m = 0; m < fit.eq9[g].group.members.size(); ++m) {
       const std::size_t row = fit.eq9[g].group.members[m];
@@ -62,6 +64,7 @@ void write_fit_artifact(io::ArtifactWriter& writer, const FailureCriteriaFit& fi
 
   writer.create_group("/eq9");
   writer.set_attribute("/eq9", "groups", fit.eq9.size());
+  writer.set_attribute("/eq9", "undetermined_groups", fit.eq9_undetermined.size());
   if (fit.trends) {
     writer.set_attribute("/eq9", "p1_slope_kpa", fit.trends->p1_slope_kpa);
     writer.set_attribute("/eq9", "eta0_slope", fit.trends->eta0_slope);
@@ -77,6 +80,15 @@ void write_fit_artifact(io::ArtifactWriter& writer, const FailureCriteriaFit& fi
     write_fit<Eq9>(writer, group, e.fit, kEq9CovarianceUnits);
     const std::vector<std::int32_t> members(e.group.members.begin(), e.group.members.end());
     writer.write_int32s(group + "/rows", {members.size()}, members, "1");
+  }
+  writer.create_group("/eq9_undetermined");
+  for (std::size_t g = 0; g < fit.eq9_undetermined.size(); ++g) {
+    const Eq9Undetermined& u = fit.eq9_undetermined[g];
+    const std::string group = "/eq9_undetermined/" + std::to_string(g);
+    writer.create_group(group);
+    writer.set_attribute(group, "fines_content", u.group.fines_content);
+    writer.set_attribute(group, "points", u.group.members.size());
+    writer.set_attribute(group, "reason", u.reason);
   }
   if (fit.eq10) {
     writer.create_group("/eq10");

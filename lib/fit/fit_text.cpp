@@ -65,13 +65,17 @@ std::string fit_yaml(const FailureCriteriaFit& fit) {
   } else {
     out << "eq10: null\neq10_skipped: " << quoted(fit.eq10_skipped) << "\n";
   }
-  out << "eq9:\n";
+  out << (fit.eq9.empty() ? "eq9: []\n" : "eq9:\n");
   for (const Eq9Fit& e : fit.eq9) {
     out << "  - fines_content: " << number(e.group.fines_content) << "\n";
     parameters<Eq9>(out, e.fit, "    ");
     out << "    distinct_pressures: " << e.distinct_pressures << "\n"
         << "    residuals: " << list(e.fit.residuals) << "\n";
   }
+  out << (fit.eq9_undetermined.empty() ? "eq9_undetermined: []\n" : "eq9_undetermined:\n");
+  for (const Eq9Undetermined& u : fit.eq9_undetermined)
+    out << "  - {fines_content: " << number(u.group.fines_content) << ", points: " << u.group.members.size()
+        << ", reason: " << quoted(u.reason) << "}\n";
   if (fit.trends)
     out << "trends: {p1_slope_kpa: " << number(fit.trends->p1_slope_kpa)
         << ", eta0_slope: " << number(fit.trends->eta0_slope)
@@ -109,6 +113,11 @@ std::string fit_summary(const FailureCriteriaFit& fit) {
                   g.group.fines_content, estimate(g.fit, Eq9::A1).c_str(), estimate(g.fit, Eq9::p1_kpa).c_str(),
                   estimate(g.fit, Eq9::eta0).c_str(), g.fit.r2, g.fit.points);
     out << line;
+  }
+  for (const Eq9Undetermined& u : fit.eq9_undetermined) {
+    std::snprintf(line, sizeof line, "  f_c = %.4f: undetermined (%zu peaks): ", u.group.fines_content,
+                  u.group.members.size());
+    out << line << u.reason << "\n";
   }
   if (fit.trends) {
     std::snprintf(line, sizeof line,

@@ -9,6 +9,9 @@
 //         or null, with eq10_skipped: "why" beside it
 //   eq9:  - {fines_content, A1: {value, stderr}, p1_kpa: {..}, eta0: {..},
 //            r2, rmse, points, distinct_pressures, residuals: [..]}
+//         ([] when no group is determined)
+//   eq9_undetermined: - {fines_content, points, reason: "why"}
+//         (fit.undetermined = skip; [] when none)
 //   trends: {p1_slope_kpa, eta0_slope, p1_decreasing, eta0_increasing}
 //           (null with a single fines content)
 //   peaks: {fines_content: [..], confining_pressure_kpa: [..],

@@ -29,6 +29,11 @@ int run_fit_stage(const StageOptions& options) {
   settings.fines_content_tolerance =
       config.get_double("fit.fines_content_tolerance", 0.01, io::Range{0.0, 0.5, true, false});
   settings.require_eq10 = config.get_bool("fit.require_eq10", false);
+  const std::string undetermined = config.get_string("fit.undetermined", "error");
+  if (undetermined == "skip")
+    settings.undetermined = fit::Undetermined::skip;
+  else if (undetermined != "error")
+    throw InputError("fit.undetermined = \"" + undetermined + "\": expected \"error\" or \"skip\"");
   config.require_all_used(other_sections({"fit"}, /*reads_engine=*/false));
   if (options.inputs.empty())
     throw InputError("--in: triax-fit needs at least one input (shear artifacts or CSVs of peaks)");
@@ -40,7 +45,11 @@ int run_fit_stage(const StageOptions& options) {
     peaks.insert(peaks.end(), more.begin(), more.end());
   }
   const fit::FailureCriteriaFit result = fit::fit_failure_criteria(std::move(peaks), settings);
-  if (!result.eq10) std::cerr << kProgram << ": warning: " << result.eq10_skipped << "; only Eq. 9 is fitted\n";
+  for (const fit::Eq9Undetermined& u : result.eq9_undetermined)
+    std::cerr << kProgram << ": warning: " << u.reason << "; skipped (fit.undetermined = skip)\n";
+  if (!result.eq10)
+    std::cerr << kProgram << ": warning: " << result.eq10_skipped
+              << (result.eq9.empty() ? "; nothing is fitted\n" : "; only Eq. 9 is fitted\n");
 
   const std::string yaml_path = fit_yaml_path_for(options.out);
   io::ArtifactWriter writer(options.out, io::make_provenance(kProgram, config, options.inputs));
@@ -49,9 +58,12 @@ int run_fit_stage(const StageOptions& options) {
   io::write_text_atomically(yaml_path, fit::fit_yaml(result));
   writer.commit();
 
-  std::printf("%s: wrote %s and %s: %zu peaks from %zu input%s, %zu fines content%s\n", kProgram,
+  const std::size_t fines = result.eq9.size() + result.eq9_undetermined.size();
+  std::printf("%s: wrote %s and %s: %zu peaks from %zu input%s, %zu fines content%s", kProgram,
               options.out.c_str(), yaml_path.c_str(), result.peaks.size(), options.inputs.size(),
-              options.inputs.size() == 1 ? "" : "s", result.eq9.size(), result.eq9.size() == 1 ? "" : "s");
+              options.inputs.size() == 1 ? "" : "s", fines, fines == 1 ? "" : "s");
+  if (!result.eq9_undetermined.empty()) std::printf(" (%zu undetermined)", result.eq9_undetermined.size());
+  std::printf("\n");
   std::fputs(fit::fit_summary(result).c_str(), stdout);
   return 0;
 }

@@ -14,6 +14,7 @@
 #include "../fit/synthetic_peaks.hpp"
 #include "../io/test_support.hpp"
 #include "dem/input_error.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/program.hpp"
 #include "io/state_file.hpp"
 #include "stage/fit_stage.hpp"
@@ -79,6 +80,8 @@ TEST_F(FitStage, CsvGivesFitH5AndFitYamlInTheDocumentedShape) {
     EXPECT_LE(eq9[k]["r2"].as<double>(), 1.0);
     EXPECT_EQ(eq9[k]["points"].as<int>(), 10);
   }
+  ASSERT_TRUE(yaml["eq9_undetermined"].IsSequence());  // fit.undetermined = error: always []
+  EXPECT_EQ(yaml["eq9_undetermined"].size(), 0u);
   EXPECT_TRUE(yaml["trends"]["p1_decreasing"].IsScalar());
   EXPECT_LT(yaml["trends"]["p1_slope_kpa"].as<double>(), 0.0);  // a_f = -591
   EXPECT_GT(yaml["trends"]["eta0_slope"].as<double>(), 0.0);    // c_f = 1.04
@@ -90,6 +93,8 @@ TEST_F(FitStage, CsvGivesFitH5AndFitYamlInTheDocumentedShape) {
   EXPECT_NEAR(io::read_double_attribute(o.out, "/eq10", "A_stderr"), eq10["A"]["stderr"].as<double>(), 1e-12);
   EXPECT_NEAR(io::read_double_attribute(o.out, "/eq9/6", "p1_kpa"), eq9[6]["p1_kpa"]["value"].as<double>(), 1e-6);
   EXPECT_EQ(io::list_groups(o.out, "/eq9").size(), 7u);
+  EXPECT_EQ(io::read_double_attribute(o.out, "/eq9", "undetermined_groups"), 0.0);
+  EXPECT_TRUE(io::list_groups(o.out, "/eq9_undetermined").empty());
 }
 
 TEST_F(FitStage, TwoRunsGiveTheSameBytes) {
@@ -161,6 +166,91 @@ TEST_F(FitStage, RefusesUnknownKeysBadValuesAndOtherArtifacts) {
   EXPECT_FALSE(std::filesystem::exists(o.out));
   o = options({csv}, "no_such_dir/fit.h5");
   EXPECT_NE(error_of([&] { stage::run_fit_stage(o); }).find("does not exist"), std::string::npos);
+}
+
+TEST_F(FitStage, SkipModeListsUndeterminedGroupsInFitYamlAndFitH5) {
+  // The study's grid with flat peaks at f_c = 0.1: refused by default, listed with fit.undetermined = skip.
+  std::vector<fit::Peak> peaks = fit::testing::study_peaks(fit::testing::kPublishedEq10, 0.01, 3);
+  for (fit::Peak& p : peaks)
+    if (p.fines_content == 0.1) p.peak_stress_ratio = 1.3;
+  const std::string csv = file("peaks.csv");
+  fit::testing::write_peaks_csv(csv, peaks);
+  stage::StageOptions o = options({csv}, "fit.h5");
+  const std::string refused = error_of([&] { stage::run_fit_stage(o); });
+  ASSERT_NE(refused.find("the peak stress ratio is 1.3 at every pressure"), std::string::npos) << refused;
+  EXPECT_FALSE(std::filesystem::exists(o.out));
+
+  std::filesystem::create_directories(dir_ / "b");
+  o.sets = {"fit.undetermined=skip"};
+  ASSERT_EQ(stage::run_fit_stage(o), 0);
+  const YAML::Node yaml = YAML::LoadFile(file("fit.yaml"));
+  EXPECT_EQ(yaml["eq9"].size(), 6u);
+  EXPECT_TRUE(yaml["eq10"].IsMap());
+  EXPECT_EQ(yaml["eq10"]["points"].as<int>(), 70);
+  EXPECT_TRUE(yaml["trends"].IsMap());
+  const YAML::Node undetermined = yaml["eq9_undetermined"];
+  ASSERT_TRUE(undetermined.IsSequence());
+  ASSERT_EQ(undetermined.size(), 1u);
+  ASSERT_TRUE(undetermined[0].IsMap());
+  EXPECT_EQ(undetermined[0].size(), 3u);
+  EXPECT_NEAR(undetermined[0]["fines_content"].as<double>(), 0.1, 1e-12);
+  EXPECT_EQ(undetermined[0]["points"].as<int>(), 10);
+  EXPECT_EQ(undetermined[0]["reason"].as<std::string>(), refused);
+
+  EXPECT_EQ(io::read_double_attribute(o.out, "/eq9", "groups"), 6.0);
+  EXPECT_EQ(io::read_double_attribute(o.out, "/eq9", "undetermined_groups"), 1.0);
+  EXPECT_EQ(io::list_groups(o.out, "/eq9").size(), 6u);
+  EXPECT_NEAR(io::read_double_attribute(o.out, "/eq9_undetermined/0", "fines_content"), 0.1, 1e-12);
+  EXPECT_EQ(io::read_double_attribute(o.out, "/eq9_undetermined/0", "points"), 10.0);
+  EXPECT_EQ(io::read_string_attribute(o.out, "/eq9_undetermined/0", "reason"), refused);
+  EXPECT_NEAR(io::read_double_attribute(o.out, "/eq9/2", "fines_content"), 0.15, 1e-12);  // k over the determined
+  const protocols::Table table = io::read_table(o.out, "/peaks");
+  ASSERT_EQ(table.rows.size(), 70u);
+  for (const std::vector<double>& row : table.rows) {
+    const bool bad = row[0] == 0.1;
+    if (bad)
+      EXPECT_EQ(row[3], -1.0);  // group
+    else
+      EXPECT_GE(row[3], 0.0);
+    EXPECT_EQ(std::isnan(row[5]), bad) << row[0];  // eq9_residual
+  }
+
+  // The same bytes again.
+  o.out = file("b/fit.h5");
+  ASSERT_EQ(stage::run_fit_stage(o), 0);
+  EXPECT_EQ(bytes_of(file("fit.h5")), bytes_of(file("b/fit.h5")));
+  EXPECT_EQ(bytes_of(file("fit.yaml")), bytes_of(file("b/fit.yaml")));
+}
+
+TEST_F(FitStage, SkipModeSucceedsWhenNothingIsDetermined) {
+  const std::string csv = file("flat.csv");
+  fit::testing::write_peaks_csv(csv, fit::testing::synthetic_peaks<fit::Eq9>({0.0, 100, 1.3}, {0.1, 0.2},
+                                                                             fit::testing::kStudyPressuresKpa));
+  stage::StageOptions o = options({csv}, "fit.h5");
+  o.sets = {"fit.undetermined=skip"};
+  EXPECT_EQ(io::run_program("triax-fit", [&] { return stage::run_fit_stage(o); }), 0);
+  const YAML::Node yaml = YAML::LoadFile(file("fit.yaml"));
+  EXPECT_TRUE(yaml["eq10"].IsNull());
+  EXPECT_NE(yaml["eq10_skipped"].as<std::string>().find("Eq. 10 (20 peaks)"), std::string::npos);
+  ASSERT_TRUE(yaml["eq9"].IsSequence());
+  EXPECT_EQ(yaml["eq9"].size(), 0u);
+  EXPECT_TRUE(yaml["trends"].IsNull());
+  ASSERT_EQ(yaml["eq9_undetermined"].size(), 2u);
+  EXPECT_NEAR(yaml["eq9_undetermined"][1]["fines_content"].as<double>(), 0.2, 1e-12);
+  EXPECT_EQ(io::read_double_attribute(o.out, "/", "fines_contents"), 0.0);
+  EXPECT_EQ(io::read_double_attribute(o.out, "/eq9", "undetermined_groups"), 2.0);
+  EXPECT_EQ(io::list_groups(o.out, "/eq9_undetermined").size(), 2u);
+}
+
+TEST_F(FitStage, RefusesABadValueOfFitUndetermined) {
+  stage::StageOptions o = options({study_csv()}, "fit.h5");
+  o.sets = {"fit.undetermined=ignore"};
+  const std::string message = error_of([&] { stage::run_fit_stage(o); });
+  EXPECT_NE(message.find("fit.undetermined"), std::string::npos) << message;
+  EXPECT_NE(message.find("\"error\" or \"skip\""), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(o.out));
+  o.sets = {"fit.undetermined=error"};
+  EXPECT_EQ(stage::run_fit_stage(o), 0);
 }
 
 }  // namespace
