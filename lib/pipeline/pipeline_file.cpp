@@ -33,17 +33,69 @@ void require_variable_name(const MapEntry& entry) {
        "'" + entry.key + "' is not a variable name, expected letters, digits and _, not starting with a digit");
 }
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+// The keys of a list's elements: none when they are single values. A list
+// of mappings (zipped foreach values) must have the same keys, variable
+// names with single values, in every element; they come in the order its
+// first element writes them. `what` names the list: "variable 'fines'".
+std::vector<std::string> element_keys(const SourceNode& list, const SourceLocation& fallback, const std::string& what) {
+  const std::string expected = "expected all single values or all mappings of the same variables to single values";
+  std::vector<std::string> keys;
+  bool maps = false;
+  bool first = true;
+  for (const auto& element : list.node) {
+    const SourceNode value{element, list.file};
+    const SourceLocation at = value.where(fallback);
+    if (!element.IsScalar() && !element.IsMap()) {
+      fail(at, "an element of " + what + " must be a single value or a mapping of variables to single values, not " +
+                   show(element));
+    }
+    if (first) {
+      maps = element.IsMap();
+      first = false;
+    } else if (element.IsMap() != maps) {
+      fail(at, "an element of " + what + " is " + (maps ? "the single value " + show(element) : "a mapping") +
+                   " but its first element is " + (maps ? "a mapping" : "a single value") + ", " + expected);
+    }
+    if (!maps) continue;
+    std::vector<std::string> names;
+    for (const auto& entry : map_entries(value, at, "an element of " + what)) {
+      require_variable_name(entry);
+      if (!entry.value.node.IsScalar()) {
+        fail(entry.value_at(), "'" + entry.key + "' in an element of " + what + " must be a single value, not " +
+                                   show(entry.value.node));
+      }
+      names.push_back(entry.key);
+    }
+    if (names.empty()) fail(at, "an element of " + what + " is an empty mapping, " + expected);
+    if (keys.empty()) {
+      keys = names;
+      continue;
+    }
+    std::vector<std::string> sorted_names = names;
+    std::vector<std::string> sorted_keys = keys;
+    std::sort(sorted_names.begin(), sorted_names.end());
+    std::sort(sorted_keys.begin(), sorted_keys.end());
+    if (sorted_names != sorted_keys) {
+      fail(at, "an element of " + what + " has the keys " + joined(names) +
+                   ", expected the keys of its first element: " + joined(keys));
+    }
+  }
+  return keys;
+}
+
 Variables read_vars(const MapEntry& section) {
   Variables vars;
   for (const auto& entry : map_entries(section.value, section.key_at, "vars")) {
     require_variable_name(entry);
     const YAML::Node& value = entry.value.node;
     if (value.IsSequence()) {
-      for (const auto& element : value) {
-        if (element.IsScalar()) continue;
-        fail(SourceNode{element, entry.value.file}.where(entry.value_at()),
-             "an element of variable '" + entry.key + "' must be a single value, not " + show(element));
-      }
+      element_keys(entry.value, entry.value_at(), "variable '" + entry.key + "'");
     } else if (!value.IsScalar()) {
       fail(entry.value_at(), "variable '" + entry.key + "' must be a value or a list of values, not " + show(value));
     }
@@ -76,7 +128,8 @@ void require_run_id_part(const std::string& variable, const std::string& value, 
                "' cannot be part of a run id (a file name), expected letters, digits and . _ + - only");
 }
 
-// A foreach variable's values: a list, or "${name}" naming a list variable.
+// A foreach variable's values: a list, or "${name}" naming a list variable;
+// the list's elements are single values or mappings (zipped variables).
 ForeachDecl read_foreach_variable(const MapEntry& entry, const Variables& vars) {
   require_variable_name(entry);
   const std::string expected = "a list of values such as [0.1, 0.2] or \"${name}\" naming a list variable";
@@ -96,23 +149,55 @@ ForeachDecl read_foreach_variable(const MapEntry& entry, const Variables& vars) 
   if (list.node.size() == 0) {
     fail(entry.value_at(), "foreach variable '" + entry.key + "' has no values, expected at least one");
   }
-  ForeachDecl decl{entry.key, entry.key_at, {}};
+  const std::string what = "foreach variable '" + entry.key + "'";
+  const std::vector<std::string> keys = element_keys(list, entry.value_at(), what);
+  ForeachDecl decl{entry.key, entry.key_at, keys, {}, !keys.empty()};
+  if (!decl.zipped) decl.variables = {entry.key};
+  std::vector<SourceLocation> rows_at;
   for (const auto& element : list.node) {
     const SourceNode value{element, list.file};
     const SourceLocation at = value.where(entry.value_at());
-    if (!element.IsScalar()) {
-      fail(at, "a value of foreach variable '" + entry.key + "' must be a single value, not " + show(element));
+    std::vector<SourceNode> row;
+    for (const auto& variable : decl.variables) {
+      const SourceNode part = decl.zipped ? SourceNode{element[variable], list.file} : value;
+      require_run_id_part(variable, part.node.Scalar(), part.where(at));
+      row.push_back(part);
     }
-    require_run_id_part(entry.key, element.Scalar(), at);
-    for (const auto& earlier : decl.values) {
-      if (!same_scalar(earlier.node.Scalar(), element.Scalar())) continue;
-      fail(at, "foreach variable '" + entry.key + "' has the value " + element.Scalar() + " twice (first " +
-                   earlier.node.Scalar() + " at line " + std::to_string(earlier.where().line) +
-                   "), expected distinct values: each run id must be unique");
+    for (std::size_t i = 0; i < decl.values.size(); ++i) {
+      bool same = true;
+      for (std::size_t k = 0; k < row.size(); ++k) {
+        same = same && same_scalar(decl.values[i][k].node.Scalar(), row[k].node.Scalar());
+      }
+      if (!same) continue;
+      if (!decl.zipped) {
+        fail(at, what + " has the value " + element.Scalar() + " twice (first " + decl.values[i][0].node.Scalar() +
+                     " at line " + std::to_string(rows_at[i].line) +
+                     "), expected distinct values: each run id must be unique");
+      }
+      fail(at, what + " has the element " + show(element) + " twice (first at line " + std::to_string(rows_at[i].line) +
+                   "), expected distinct elements: each run id must be unique");
     }
-    decl.values.push_back(value);
+    decl.values.push_back(std::move(row));
+    rows_at.push_back(at);
   }
   return decl;
+}
+
+// Each matrix variable comes from one foreach entry: zipped keys may not
+// repeat another entry's variable.
+void require_distinct_variables(const std::vector<ForeachDecl>& foreach) {
+  for (std::size_t i = 0; i < foreach.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      for (const auto& variable : foreach[i].variables) {
+        const auto& earlier = foreach[j].variables;
+        if (std::find(earlier.begin(), earlier.end(), variable) == earlier.end()) continue;
+        fail(foreach[i].where, "foreach variable '" + foreach[i].name + "' gives the matrix variable '" + variable +
+                                   "', which foreach variable '" + foreach[j].name + "' (line " +
+                                   std::to_string(foreach[j].where.line) +
+                                   ") gives too, expected each matrix variable from one foreach entry");
+      }
+    }
+  }
 }
 
 InputDecl read_input(const SourceNode& element, const SourceLocation& fallback) {
@@ -196,6 +281,7 @@ StageDecl read_stage(const MapEntry& entry, const Variables& vars, const std::st
       for (const auto& variable : map_entries(key.value, key.key_at, "foreach")) {
         stage.foreach.push_back(read_foreach_variable(variable, vars));
       }
+      require_distinct_variables(stage.foreach);
     } else if (key.key == "inputs") {
       stage.inputs = read_inputs(key);
     } else if (key.key == "config") {

@@ -21,11 +21,20 @@ struct InputDecl {
   std::string text;                  // the entry as one line, for messages
 };
 
-// One variable of a stage's `foreach:`, with its values as written.
+// One entry of a stage's `foreach:`, with its values as written. A list of
+// values ({p: [10, 20]}) gives one matrix variable, named by the key; a
+// list of mappings ({specimen: [{f: 0.0, n: 9}, {f: 0.05, n: 7}]}) gives
+// zipped variables: each mapping is one point, its keys (f, n) vary
+// together, and the entry's key (specimen) only names the group.
 struct ForeachDecl {
-  std::string name;
+  std::string name;  // the entry's key
   SourceLocation where;
-  std::vector<SourceNode> values;
+  // The matrix variables the entry gives a run: {name} for a list of
+  // values; a list of mappings' keys, in the order its first element writes them.
+  std::vector<std::string> variables;
+  // One row per value of the list: the values of `variables`, in their order.
+  std::vector<std::vector<SourceNode>> values;
+  bool zipped = false;  // a list of mappings
 };
 
 // One `set:` entry: a dotted key split at its dots, and its value.

@@ -23,7 +23,9 @@ struct SourceLocation {
 struct PlannedRun {
   // "shear[f=0.2,p=100]": the stage's name, then its matrix variables in
   // the order the stage's foreach lists them, each as written in the file
-  // (YAML scalars' text); just "fit" for a stage without foreach. Unique;
+  // (YAML scalars' text); just "fit" for a stage without foreach. A foreach
+  // entry whose list holds mappings gives zipped variables, the mappings'
+  // keys in the order written: "shear[f=0.05,coarse=3775,p=10]". Unique;
   // also a valid file name (no '/', no spaces).
   std::string id;
   std::string stage;    // the stage's name in the file

@@ -15,15 +15,17 @@ namespace {
 // One point of a stage's matrix: (variable, value) in foreach order.
 using MatrixPoint = std::vector<std::pair<std::string, SourceNode>>;
 
-// The Cartesian product, the first foreach variable varying slowest.
+// The Cartesian product of the foreach entries, the first varying slowest;
+// within a point, each entry's variables in their order.
 std::vector<MatrixPoint> matrix_points(const StageDecl& stage) {
   std::vector<MatrixPoint> points{{}};
   for (const auto& variable : stage.foreach) {
     std::vector<MatrixPoint> longer;
     for (const auto& point : points) {
-      for (const auto& value : variable.values) {
+      for (const auto& row : variable.values) {
         longer.push_back(point);
-        longer.back().emplace_back(variable.name, value);
+        // Zipped variables vary together: one row is all of them.
+        for (std::size_t i = 0; i < row.size(); ++i) longer.back().emplace_back(variable.variables[i], row[i]);
       }
     }
     points = std::move(longer);
@@ -51,13 +53,17 @@ std::string run_config(const PipelineFile& file, const StageDecl& stage, const V
 
 std::string foreach_names(const StageDecl& stage) {
   std::string names;
-  for (const auto& variable : stage.foreach) names += (names.empty() ? "" : ", ") + variable.name;
+  for (const auto& entry : stage.foreach) {
+    for (const auto& variable : entry.variables) names += (names.empty() ? "" : ", ") + variable;
+  }
   return names;
 }
 
 bool has_variable(const StageDecl& stage, const std::string& name) {
-  for (const auto& variable : stage.foreach) {
-    if (variable.name == name) return true;
+  for (const auto& entry : stage.foreach) {
+    for (const auto& variable : entry.variables) {
+      if (variable == name) return true;
+    }
   }
   return false;
 }

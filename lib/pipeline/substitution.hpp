@@ -11,7 +11,8 @@
 
 namespace triax::pipeline {
 
-// Name -> value (a scalar or a sequence of scalars) as written in the file.
+// Name -> value as written in the file: a scalar, or a sequence of scalars
+// or of mappings of names to scalars (zipped foreach values).
 using Variables = std::map<std::string, SourceNode>;
 
 // The name in a scalar that is exactly "${name}"; nullopt otherwise.

@@ -90,6 +90,51 @@ TEST_F(PlanErrorTest, InputSelectingNoRun) {
             "pipe.yaml:5:33: stage 's' has no foreach variable 'q', expected one of: p");
 }
 
+TEST_F(PlanErrorTest, ZippedForeachValues) {
+  // Every element has the first element's keys.
+  EXPECT_EQ(error("vars:\n  specimens:\n    - {f: 0.0, coarse: 1}\n    - {f: 0.05, n: 2}\n"
+                  "stages:\n  a: {program: p, foreach: {s: \"${specimens}\"}}\n"),
+            "pipe.yaml:4:7: an element of variable 'specimens' has the keys f, n, "
+            "expected the keys of its first element: f, coarse");
+  EXPECT_EQ(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [{f: 0.1, n: 1}, {f: 0.2}]\n"),
+            "pipe.yaml:5:27: an element of foreach variable 's' has the keys f, "
+            "expected the keys of its first element: f, n");
+  // Values are single values.
+  EXPECT_EQ(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [{f: 0.1, n: [1, 2]}]\n"),
+            "pipe.yaml:5:23: 'n' in an element of foreach variable 's' must be a single value, not [1, 2]");
+  EXPECT_EQ(error("vars:\n  s:\n    - {f: {a: 1}}\nstages:\n  a: {program: p}\n"),
+            "pipe.yaml:3:11: 'f' in an element of variable 's' must be a single value, not {a: 1}");
+  // A list holds single values or mappings, not both.
+  EXPECT_EQ(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [0.1, {f: 0.2}]\n"),
+            "pipe.yaml:5:16: an element of foreach variable 's' is a mapping but its first element is a single "
+            "value, expected all single values or all mappings of the same variables to single values");
+  EXPECT_EQ(error("vars:\n  s: [{f: 0.2}, 0.1]\nstages:\n  a: {program: p}\n"),
+            "pipe.yaml:2:17: an element of variable 's' is the single value 0.1 but its first element is a mapping, "
+            "expected all single values or all mappings of the same variables to single values");
+  EXPECT_TRUE(begins(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [[1]]\n"),
+                     "pipe.yaml:5:11: an element of foreach variable 's' must be a single value or a mapping"));
+  EXPECT_TRUE(begins(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [{}]\n"),
+                     "pipe.yaml:5:11: an element of foreach variable 's' is an empty mapping"));
+  // Keys are variable names, each given by one foreach entry of a stage.
+  EXPECT_TRUE(begins(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [{1f: 0.1}]\n"),
+                     "pipe.yaml:5:12: '1f' is not a variable name"));
+  EXPECT_EQ(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [{f: 0.1, n: 1}]\n      f: [1, 2]\n"),
+            "pipe.yaml:6:7: foreach variable 'f' gives the matrix variable 'f', which foreach variable 's' (line 5) "
+            "gives too, expected each matrix variable from one foreach entry");
+  EXPECT_TRUE(begins(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [{f: 1}]\n      t: [{g: 1, f: 2}]\n"),
+                     "pipe.yaml:6:7: foreach variable 't' gives the matrix variable 'f', which foreach variable 's'"));
+  // Each element makes a run id: distinct, and made of file-name characters.
+  EXPECT_EQ(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [{f: 0.1, n: 1}, {n: 1.0, f: 0.10}]\n"),
+            "pipe.yaml:5:27: foreach variable 's' has the element {n: 1.0, f: 0.10} twice (first at line 5), "
+            "expected distinct elements: each run id must be unique");
+  EXPECT_TRUE(begins(error("stages:\n  a:\n    program: p\n    foreach:\n      s: [{f: 0.1, n: a b}]\n"),
+                     "pipe.yaml:5:23: the value 'a b' of foreach variable 'n' cannot be part of a run id"));
+  // `where` names the zipped variables, not the group.
+  EXPECT_EQ(error("stages:\n  s: {program: s, foreach: {g: [{f: 1, n: 2}]}}\n  m:\n    program: m\n"
+                  "    inputs: [{stage: s, where: {g: 3}}]\n"),
+            "pipe.yaml:5:33: stage 's' has no foreach variable 'g', expected one of: f, n");
+}
+
 TEST_F(PlanErrorTest, Cycle) {
   const std::string text = R"(stages:
   pack: {program: p}

@@ -186,6 +186,71 @@ TEST_F(PlanExpansionTest, SharedVariablesMatchNumericallyEqualSpellings) {
   EXPECT_EQ(plan.runs.size(), 8u);
 }
 
+// Zipped foreach values: a list of mappings, each one matrix point whose keys
+// all become the run's variables (Table 3: each fines content has its own
+// particle count).
+TEST_F(PlanExpansionTest, ZippedForeachValuesVaryTogether) {
+  const Plan plan = load(R"(vars:
+  specimens:
+    - {f: 0.00, coarse: 14169}
+    - {f: 0.05, coarse: 3775}
+  pressures: [10, 20]
+stages:
+  pack:
+    program: triax-pack
+    foreach: {specimen: "${specimens}"}
+    set: {specimen.fines_content: "${f}", specimen.coarse_count: "${coarse}"}
+  consolidate:
+    program: triax-consolidate
+    foreach: {specimen: "${specimens}"}
+    inputs: [pack]
+  shear:
+    program: triax-shear
+    foreach: {specimen: "${specimens}", p: "${pressures}"}
+    inputs: [consolidate]
+    set: {shear.confining_pressure_kpa: "${p}"}
+  micro:
+    program: triax-micro
+    foreach:
+      specimen: [{coarse: 3775, f: 0.05}, {coarse: 14169, f: 0.00}]
+    inputs: [{stage: shear, where: {p: 20}}]
+  fit:
+    program: triax-fit
+    inputs: [{stage: shear, where: {f: 0.05}}]
+)");
+  EXPECT_EQ(ids_of(plan),
+            (Ids{"pack[f=0.00,coarse=14169]", "pack[f=0.05,coarse=3775]", "consolidate[f=0.00,coarse=14169]",
+                 "consolidate[f=0.05,coarse=3775]", "shear[f=0.00,coarse=14169,p=10]",
+                 "shear[f=0.00,coarse=14169,p=20]", "shear[f=0.05,coarse=3775,p=10]", "shear[f=0.05,coarse=3775,p=20]",
+                 "micro[coarse=3775,f=0.05]", "micro[coarse=14169,f=0.00]", "fit"}));
+  // The group's name is no variable; its elements' keys are.
+  EXPECT_EQ(plan.run("shear[f=0.05,coarse=3775,p=10]").matrix,
+            (std::map<std::string, std::string>{{"coarse", "3775"}, {"f", "0.05"}, {"p", "10"}}));
+  EXPECT_EQ(plan.run("consolidate[f=0.05,coarse=3775]").inputs, Ids{"pack[f=0.05,coarse=3775]"});
+  EXPECT_EQ(plan.run("shear[f=0.00,coarse=14169,p=20]").inputs, Ids{"consolidate[f=0.00,coarse=14169]"});
+  // Inputs match by the shared variables, whichever order a stage writes them in.
+  EXPECT_EQ(plan.run("micro[coarse=14169,f=0.00]").inputs, Ids{"shear[f=0.00,coarse=14169,p=20]"});
+  EXPECT_EQ(plan.run("fit").inputs, (Ids{"shear[f=0.05,coarse=3775,p=10]", "shear[f=0.05,coarse=3775,p=20]"}));
+  const YAML::Node pack = YAML::Load(plan.run("pack[f=0.05,coarse=3775]").config_yaml);
+  EXPECT_EQ(pack["specimen"]["fines_content"].Scalar(), "0.05");
+  EXPECT_EQ(pack["specimen"]["coarse_count"].Scalar(), "3775");
+  EXPECT_EQ(plan.run("pack[f=0.00,coarse=14169]").config_yaml,
+            "specimen:\n  coarse_count: 14169\n  fines_content: 0.00\n");
+  EXPECT_EQ(plan.run("shear[f=0.00,coarse=14169,p=20]").config_yaml, "shear:\n  confining_pressure_kpa: 20\n");
+}
+
+TEST_F(PlanExpansionTest, ZippedElementsMayWriteTheirKeysInAnyOrder) {
+  const Plan plan = load(R"(stages:
+  a:
+    program: prog
+    foreach: {s: [{f: 0.1, n: 5}, {n: 7, f: 0.2}]}
+    config: {x: "${f}_${n}"}
+)");
+  // Ids follow the first element's key order.
+  EXPECT_EQ(ids_of(plan), (Ids{"a[f=0.1,n=5]", "a[f=0.2,n=7]"}));
+  EXPECT_EQ(plan.run("a[f=0.2,n=7]").config_yaml, "x: 0.2_7\n");
+}
+
 TEST(SameScalar, EqualTextOrEqualDecimalNumbers) {
   EXPECT_TRUE(same_scalar("100", "100.0"));
   EXPECT_TRUE(same_scalar("1e2", "+100"));
