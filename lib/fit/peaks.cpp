@@ -61,6 +61,8 @@ std::string needed_columns() {
 
 }  // namespace
 
+std::string input_label(std::size_t input) { return "--in[" + std::to_string(input) + "]"; }
+
 bool is_hdf5_file(const std::string& path) {
   static constexpr char kSignature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
   std::ifstream in(path, std::ios::binary);
@@ -112,7 +114,7 @@ std::vector<Peak> read_peaks_csv(const std::string& path, std::size_t input) {
         throw InputError(where + ": column " + q.column + " = '" + cell + "' is not a finite number");
       check_range(q, value[k], where);
     }
-    peaks.push_back({value[kFines], value[kPressure], value[kRatio], input, where});
+    peaks.push_back({value[kFines], value[kPressure], value[kRatio], input, input_label(input) + " line " + std::to_string(number)});
   }
   if (peaks.empty()) throw InputError(path + ": no peaks after the header (one row per test expected)");
   return peaks;
@@ -126,7 +128,7 @@ Peak read_shear_peak(const std::string& path, std::size_t input) {
     throw InputError(path + ": a \"" + stage + "\" artifact, not a shear test (stage \"shear\", written by triax-shear)");
   Peak peak;
   peak.input = input;
-  peak.source = path;
+  peak.source = input_label(input);
   peak.fines_content = io::read_double_attribute(path, "/", "fines_content");
   peak.confining_pressure_kpa = io::read_double_attribute(path, "/", "confining_pressure") / io::pa_per_kpa;
   peak.peak_stress_ratio = io::read_double_attribute(path, "/", "peak_stress_ratio");

@@ -15,7 +15,10 @@ struct Peak {
   double confining_pressure_kpa = 0.0;  // sigma_c, (0, inf)
   double peak_stress_ratio = 0.0;       // eta_p = q/p at the peak, (0, 3)
   std::size_t input = 0;                // which input (the --in index) it came from
-  std::string source;                   // "peaks.csv:12" or "shear.h5", for messages
+  // For messages and for the reasons fit.h5 keeps: "--in[2]" or
+  // "--in[0] line 12" -- the input's place, not its path, so that the
+  // artifact does not depend on where the inputs were (a store, a host).
+  std::string source;
 };
 
 // The peaks of one input: an HDF5 shear artifact (told apart by the HDF5
@@ -32,6 +35,9 @@ std::vector<Peak> read_peaks_csv(const std::string& path, std::size_t input);
 // A triax-shear artifact: root attributes stage ("shear"),
 // peak_stress_ratio, confining_pressure (Pa) and fines_content.
 Peak read_shear_peak(const std::string& path, std::size_t input);
+
+// "--in[2]": how Peak::source names an input.
+std::string input_label(std::size_t input);
 
 // Whether the file starts with the HDF5 signature "\x89HDF\r\n\x1a\n".
 bool is_hdf5_file(const std::string& path);

@@ -44,7 +44,17 @@ int run_fit_stage(const StageOptions& options) {
     std::vector<fit::Peak> more = fit::read_peaks(options.inputs[k], k);
     peaks.insert(peaks.end(), more.begin(), more.end());
   }
-  const fit::FailureCriteriaFit result = fit::fit_failure_criteria(std::move(peaks), settings);
+  // Peaks name their inputs by place (--in[k]); a refusal lists the paths.
+  const fit::FailureCriteriaFit result = [&] {
+    try {
+      return fit::fit_failure_criteria(std::move(peaks), settings);
+    } catch (const InputError& e) {
+      std::string legend;
+      for (std::size_t k = 0; k < options.inputs.size(); ++k)
+        legend += "\n  " + fit::input_label(k) + " = " + options.inputs[k];
+      throw InputError(std::string(e.what()) + legend);
+    }
+  }();
   for (const fit::Eq9Undetermined& u : result.eq9_undetermined)
     std::cerr << kProgram << ": warning: " << u.reason << "; skipped (fit.undetermined = skip)\n";
   if (!result.eq10)

@@ -47,7 +47,8 @@ TEST_F(Peaks, CsvColumnsInAnyOrderWithExtraColumnsAndBlankLines) {
   EXPECT_EQ(peaks[0].peak_stress_ratio, 1.25);
   EXPECT_EQ(peaks[1].confining_pressure_kpa, 200.0);
   EXPECT_EQ(peaks[1].input, 3u);
-  EXPECT_EQ(peaks[1].source, path + ":4");  // line numbers count the blank line
+  // By place, not path (fit.h5 keeps it); line numbers count the blank line.
+  EXPECT_EQ(peaks[1].source, "--in[3] line 4");
 }
 
 TEST_F(Peaks, CsvErrorsNameFileLineAndColumn) {
@@ -98,7 +99,7 @@ TEST_F(Peaks, ShearArtifactGivesItsPeakInKpa) {
   EXPECT_DOUBLE_EQ(peaks[0].confining_pressure_kpa, 200.0);
   EXPECT_EQ(peaks[0].peak_stress_ratio, 1.33);
   EXPECT_EQ(peaks[0].input, 5u);
-  EXPECT_EQ(peaks[0].source, path);
+  EXPECT_EQ(peaks[0].source, "--in[5]");
 }
 
 TEST_F(Peaks, KindIsTheSignatureNotTheName) {

@@ -176,8 +176,13 @@ TEST_F(FitStage, SkipModeListsUndeterminedGroupsInFitYamlAndFitH5) {
   const std::string csv = file("peaks.csv");
   fit::testing::write_peaks_csv(csv, peaks);
   stage::StageOptions o = options({csv}, "fit.h5");
-  const std::string refused = error_of([&] { stage::run_fit_stage(o); });
-  ASSERT_NE(refused.find("the peak stress ratio is 1.3 at every pressure"), std::string::npos) << refused;
+  const std::string message = error_of([&] { stage::run_fit_stage(o); });
+  ASSERT_NE(message.find("the peak stress ratio is 1.3 at every pressure"), std::string::npos) << message;
+  // The refusal ends with the inputs' paths; the reason kept in skip mode
+  // names inputs by place only, so the artifact does not depend on paths.
+  EXPECT_NE(message.find("\n  --in[0] = " + csv), std::string::npos) << message;
+  const std::string refused = message.substr(0, message.find('\n'));
+  EXPECT_EQ(refused.find(csv), std::string::npos) << refused;
   EXPECT_FALSE(std::filesystem::exists(o.out));
 
   std::filesystem::create_directories(dir_ / "b");
