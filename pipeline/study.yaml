@@ -1,0 +1,46 @@
+description: >
+  The paper's full study: 7 fines contents with Table 3's particle counts x
+  the 10 confining pressures of PHYSICS.md, Table 4's strain rates, no
+  density scaling; 70 drained triaxial tests, their micro-analysis and the
+  fitted criteria. Days to weeks on a workstation (presets/study.yaml has
+  the cost per test): run it on a cluster, or pick targets, e.g.
+  `triax run pipeline/study.yaml 'shear[f=0.20,coarse=1839,p=100]'`.
+vars:
+  # Table 3 (data/table3_specimens.csv): the coarse count per fines content;
+  # the fines follow from f / (1 - f) N_coarse R^3 (within 0.2 % of the table).
+  specimens:
+    - {f: 0.00, coarse: 14169}
+    - {f: 0.05, coarse: 3775}
+    - {f: 0.10, coarse: 3959}
+    - {f: 0.15, coarse: 3378}
+    - {f: 0.20, coarse: 1839}
+    - {f: 0.25, coarse: 1466}
+    - {f: 0.30, coarse: 1173}
+  pressures: [10, 20, 50, 100, 200, 300, 400, 600, 800, 1000]
+config: presets/study.yaml
+stages:
+  pack:
+    program: triax-pack
+    foreach: {specimen: "${specimens}"}
+    set:
+      specimen.fines_content: "${f}"
+      specimen.coarse_count: "${coarse}"
+  consolidate:
+    program: triax-consolidate
+    foreach: {specimen: "${specimens}"}
+    inputs: [pack]
+    set:
+      consolidate.pressures_kpa: "${pressures}"
+  shear:
+    program: triax-shear
+    foreach: {specimen: "${specimens}", p: "${pressures}"}
+    inputs: [consolidate]
+    set:
+      shear.confining_pressure_kpa: "${p}"
+  micro:
+    program: triax-micro
+    foreach: {specimen: "${specimens}"}
+    inputs: [consolidate, shear]
+  fit:
+    program: triax-fit
+    inputs: [shear]
