@@ -31,7 +31,7 @@ class Execution {
  public:
   Execution(const Plan& plan, const std::vector<std::string>& ids, const Store& store, std::string lock_path,
             ProgramIdentities& programs, Launcher& launcher, const ExecutionSettings& settings)
-      : ids_(ids), store_(store), lock_path_(std::move(lock_path)), programs_(programs), launcher_(launcher),
+      : ids_(ids), plan_name_(plan.name), store_(store), lock_path_(std::move(lock_path)), programs_(programs), launcher_(launcher),
         settings_(settings) {
     for (const PlannedRun& run : plan.runs) runs_[run.id] = &run;
     for (const std::string& id : ids_) {
@@ -209,7 +209,7 @@ class Execution {
   void record(const PlannedRun& run, const RunKey& key, const std::string& output) {
     keys_[run.id] = key.key;
     lock_.runs[run.id] = LockEntry{key.key, run.program, key.program_hash, key.config_hash, key.inputs, output};
-    store_.link_name(plan_name(), run.id, key.key);
+    store_.link_name(plan_name_, run.id, key.key);
   }
 
   void save_lock() {
@@ -218,9 +218,8 @@ class Execution {
     on_disk_ = lock_;
   }
 
-  std::string plan_name() const { return fs::path(lock_path_).stem().string(); }
-
   const std::vector<std::string>& ids_;
+  const std::string plan_name_;
   const Store& store_;
   const std::string lock_path_;
   ProgramIdentities& programs_;

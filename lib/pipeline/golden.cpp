@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "dem/input_error.hpp"
 #include "io/artifact_values.hpp"
 
 namespace triax::pipeline {
@@ -18,6 +19,11 @@ std::string shown(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.10g", value);
   return buffer;
+}
+
+std::string values_text(const std::vector<double>& values) {
+  if (values.size() == 1) return shown(values.front());
+  return std::to_string(values.size()) + " values";
 }
 
 std::string element_name(const std::string& name, std::size_t size, std::size_t k) {
@@ -95,18 +101,18 @@ RunCheck check_run(const Plan& plan, const PlannedRun& run, const RunStatus& sta
   const std::string output = store.output_path(status.key.key);
   for (const CheckedQuantity& q : checks->second) {
     const auto golden = blessed->quantities.find(q.name);
-    QuantityCheck row = golden == blessed->quantities.end()
-                            ? QuantityCheck{q.name, "(not blessed)", "", "-", "-", false}
-                            : compare(q, golden->second, io::read_quantity(output, q.name));
+    QuantityCheck row{q.name, "(not blessed)", "", "-", "-", false};
+    try {
+      if (golden != blessed->quantities.end()) row = compare(q, golden->second, io::read_quantity(output, q.name));
+    } catch (const InputError& unreadable) {
+      row.golden = values_text(golden->second);
+      row.got = "(unreadable)";
+      check.note += (check.note.empty() ? "" : "; ") + std::string(unreadable.what());
+    }
     if (!row.ok) check.verdict = Verdict::fail;
     check.quantities.push_back(std::move(row));
   }
   return check;
-}
-
-std::string values_text(const std::vector<double>& values) {
-  if (values.size() == 1) return shown(values.front());
-  return std::to_string(values.size()) + " values";
 }
 
 // "q: 0.61 -> 0.62", or for many elements the largest move.

@@ -8,7 +8,8 @@
 //   /series         [value, 2 value, 3 value], with attribute scale = value
 // and, beside it, OUT.run.yaml (not deterministic: its pid). Keys:
 //   fake.value (1), fake.comment (changes the key, not the output),
-//   fake.sleep_seconds (0), fake.fail (false: true exits 2 after a few log lines).
+//   fake.sleep_seconds (0), fake.fail (false: true exits 2 after a few log
+//   lines), fake.omit_series (false: true writes no /series).
 #include <unistd.h>
 
 #include <chrono>
@@ -70,6 +71,7 @@ int run(const Options& o) {
   config.get_string("fake.comment", "");
   const double sleep_seconds = config.get_double("fake.sleep_seconds", 0.0, io::Range{0.0, 60.0});
   const bool fail = config.get_bool("fake.fail", false);
+  const bool omit_series = config.get_bool("fake.omit_series", false);
   config.require_all_used();
   if (!o.quiet) std::cerr << "triax-fake-stage: value " << value << ", " << o.inputs.size() << " input(s)\n";
   if (sleep_seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep_seconds));
@@ -81,13 +83,17 @@ int run(const Options& o) {
   for (const std::string& input : o.inputs) total += io::read_double_attribute(input, "/", "value");
   // Provenance as a stage's: only what determines the output (not
   // fake.comment, not the thread count).
-  io::Provenance provenance{"triax-fake-stage", "test", "fake: {value: " + std::to_string(value) + "}\n", {}};
+  const std::string parameters =
+      "fake: {value: " + std::to_string(value) + ", omit_series: " + (omit_series ? "true" : "false") + "}\n";
+  io::Provenance provenance{"triax-fake-stage", "test", parameters, {}};
   for (const std::string& input : o.inputs) provenance.input_hashes.push_back(io::file_hash(input));
   io::ArtifactWriter writer(o.out, provenance);
   writer.set_attribute("/", "value", total);
   writer.set_attribute("/", "label", "fake");
-  writer.write_doubles("/series", {3}, {total, 2 * total, 3 * total}, "1");
-  writer.set_attribute("/series", "scale", total);
+  if (!omit_series) {
+    writer.write_doubles("/series", {3}, {total, 2 * total, 3 * total}, "1");
+    writer.set_attribute("/series", "scale", total);
+  }
   writer.commit();
   io::write_text_atomically(io::run_record_path_for(o.out),
                             "pid: " + std::to_string(::getpid()) + "\nthreads: " + std::to_string(o.threads) + "\n");

@@ -121,6 +121,17 @@ TEST_F(GoldenTest, AChangedOutputWithNothingToCompareFails) {
   EXPECT_TRUE(contains(table, "stage other has no quantities to compare")) << table;
 }
 
+TEST_F(GoldenTest, AQuantityTheNewOutputLacksFailsItsRow) {
+  run();
+  bless();
+  set_config("shear[p=100]", testing::fake_config(3, "  omit_series: true\n"));
+  run(1, {"shear[p=100]"});
+  std::string table;
+  EXPECT_EQ(check(table), 1);
+  EXPECT_TRUE(contains(table, "shear[p=100] | /series       | 3 values | (unreadable) |")) << table;
+  EXPECT_TRUE(contains(table, "quantity /series: /series is missing")) << table;
+}
+
 TEST_F(GoldenTest, BlessOfTargetsUpdatesOnlyThemAndSaysWhatMoved) {
   run();
   bless();

@@ -23,6 +23,7 @@
 #include "pipeline/status.hpp"
 #include "pipeline/store.hpp"
 #include "pipeline/store_lock.hpp"
+#include "plan_test_support.hpp"  // contains()
 
 #ifndef TRIAX_FAKE_STAGE
 #error "TRIAX_FAKE_STAGE (the path of triax-fake-stage) must be defined by tests/CMakeLists.txt"
@@ -38,10 +39,6 @@ inline std::string read_text(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-inline bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 // The fake stage's configuration.
