@@ -85,20 +85,45 @@ int ProcessLauncher::start(const Command& command) {
 }
 
 std::optional<ProcessExit> ProcessLauncher::wait() {
-  if (children_.empty()) throw std::logic_error("ProcessLauncher::wait: nothing is running");
+  if (running() == 0) throw std::logic_error("ProcessLauncher::wait: nothing is running");
   const sigset_t set = runner_signals();
+  sigset_t stops;
+  sigemptyset(&stops);
+  sigaddset(&stops, SIGINT);
+  sigaddset(&stops, SIGTERM);
+  const auto stop_pending = [&] {
+    const timespec zero{0, 0};
+    siginfo_t info;
+    return sigtimedwait(&stops, &info, &zero) > 0;
+  };
   for (;;) {
+    // A stop first: a Ctrl-C reaches the programs too, and one that ends of
+    // it must count as stopped, not as failed.
+    if (stop_pending()) return std::nullopt;
+    if (!ended_.empty()) {
+      const ProcessExit exit = ended_.front();
+      ended_.erase(ended_.begin());
+      return exit;
+    }
     for (const pid_t pid : children_) {
       int status = 0;
       const pid_t got = waitpid(pid, &status, WNOHANG);
       if (got != pid) continue;
       children_.erase(std::find(children_.begin(), children_.end(), pid));
+      ProcessExit exit{pid, 0, ""};
       if (WIFSIGNALED(status)) {
-        const int signal = WTERMSIG(status);
-        return ProcessExit{pid, 128 + signal, "killed by signal " + std::to_string(signal)};
+        exit.exit_code = 128 + WTERMSIG(status);
+        exit.how = "killed by signal " + std::to_string(WTERMSIG(status));
+      } else {
+        exit.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+        exit.how = "exit " + std::to_string(exit.exit_code);
       }
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-      return ProcessExit{pid, code, "exit " + std::to_string(code)};
+      // The stop may have been sent just after the check above.
+      if (exit.exit_code != 0 && stop_pending()) {
+        ended_.push_back(exit);
+        return std::nullopt;
+      }
+      return exit;
     }
     // A SIGCHLD that came before this call is still pending, so none is
     // missed; the timeout only guards against a child reaped elsewhere.

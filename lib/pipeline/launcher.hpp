@@ -50,10 +50,11 @@ class ProcessLauncher : public Launcher {
   int start(const Command& command) override;
   std::optional<ProcessExit> wait() override;
   void stop_all() override;
-  std::size_t running() const override { return children_.size(); }
+  std::size_t running() const override { return children_.size() + ended_.size(); }
 
  private:
-  std::vector<int> children_;  // pids
+  std::vector<int> children_;     // pids not yet reaped
+  std::vector<ProcessExit> ended_;  // reaped, held back behind a stop, for the next wait()
   sigset_t saved_mask_;        // the caller's, restored on destruction
 };
 

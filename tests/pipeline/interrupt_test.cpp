@@ -21,9 +21,11 @@ class InterruptTest : public RunnerTest {
  protected:
   // Starts `run_pipeline` in a child process (a runner of its own) and
   // returns its pid.
-  pid_t start_runner() {
+  // own_group: in a process group of its own, as a shell job is.
+  pid_t start_runner(bool own_group = false) {
     const pid_t pid = fork();
     if (pid == 0) {
+      if (own_group) setpgid(0, 0);
       std::ostringstream log;
       int code = 1;
       try {
@@ -88,6 +90,20 @@ TEST_F(InterruptTest, SigtermStopsTheRunningProgramsKeepsNothingOfThemAndExits13
   EXPECT_EQ(dir_entries("runs"), Ids{key_of("pack")});
   EXPECT_EQ(dir_entries("tmp"), Ids{});
   EXPECT_EQ(status_of("pack"), "fresh");
+  EXPECT_EQ(status_of("consolidate"), "missing");
+}
+
+TEST_F(InterruptTest, ACtrlCThatReachesTheProgramsTooCountsAsAStopNotAFailure) {
+  make_consolidate_slow();
+  const pid_t runner = start_runner(/*own_group=*/true);
+  ASSERT_TRUE(eventually([&] { return consolidate_running(); }));
+  kill(-runner, SIGINT);  // the terminal signals the whole foreground job
+  int status = 0;
+  waitpid(runner, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(dir_entries("failed"), Ids{});
+  EXPECT_EQ(dir_entries("tmp"), Ids{});
   EXPECT_EQ(status_of("consolidate"), "missing");
 }
 
