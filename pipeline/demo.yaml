@@ -13,6 +13,7 @@ config: presets/demo.yaml
 stages:
   pack:
     program: triax-pack
+    sections: [specimen, pack, material, numerics]
     foreach: {f: "${fines}"}
     set:
       specimen.fines_content: "${f}"
@@ -22,12 +23,14 @@ stages:
       pack.unbalanced_ratio_limit: 1.0e-3
   consolidate:
     program: triax-consolidate
+    sections: [consolidate, material, numerics]
     foreach: {f: "${fines}"}
     inputs: [pack]
     set:
       consolidate.pressures_kpa: "${pressures}"
   shear:
     program: triax-shear
+    sections: [shear, material, numerics]
     foreach: {f: "${fines}", p: "${pressures}"}
     inputs: [consolidate]
     set:
@@ -42,10 +45,12 @@ stages:
       shear.state_strains: [0.05, 0.2]
   micro:
     program: triax-micro
+    sections: [micro]
     foreach: {f: "${fines}"}
     inputs: [consolidate, shear]
   fit:
     program: triax-fit
+    sections: [fit]
     inputs: [shear]
     set:
       fit.undetermined: skip

@@ -10,28 +10,33 @@ config: presets/smoke.yaml
 stages:
   pack:
     program: triax-pack
+    sections: [specimen, pack, material, numerics]
     foreach: {f: "${fines}"}
     set:
       specimen.fines_content: "${f}"
       specimen.coarse_count: 60     # f = 0.1: 60 coarse + 427 fines
   consolidate:
     program: triax-consolidate
+    sections: [consolidate, material, numerics]
     foreach: {f: "${fines}"}
     inputs: [pack]
     set:
       consolidate.pressures_kpa: "${pressures}"
   shear:
     program: triax-shear
+    sections: [shear, material, numerics]
     foreach: {f: "${fines}", p: "${pressures}"}
     inputs: [consolidate]
     set:
       shear.confining_pressure_kpa: "${p}"
   micro:
     program: triax-micro
+    sections: [micro]
     foreach: {f: "${fines}"}
     inputs: [consolidate, shear]
   fit:
     program: triax-fit
+    sections: [fit]
     inputs: [shear]
     set:
       fit.undetermined: skip   # noise-like smoke peaks: say what cannot be fitted, do not fail

@@ -21,26 +21,31 @@ config: presets/study.yaml
 stages:
   pack:
     program: triax-pack
+    sections: [specimen, pack, material, numerics]
     foreach: {specimen: "${specimens}"}
     set:
       specimen.fines_content: "${f}"
       specimen.coarse_count: "${coarse}"
   consolidate:
     program: triax-consolidate
+    sections: [consolidate, material, numerics]
     foreach: {specimen: "${specimens}"}
     inputs: [pack]
     set:
       consolidate.pressures_kpa: "${pressures}"
   shear:
     program: triax-shear
+    sections: [shear, material, numerics]
     foreach: {specimen: "${specimens}", p: "${pressures}"}
     inputs: [consolidate]
     set:
       shear.confining_pressure_kpa: "${p}"
   micro:
     program: triax-micro
+    sections: [micro]
     foreach: {specimen: "${specimens}"}
     inputs: [consolidate, shear]
   fit:
     program: triax-fit
+    sections: [fit]
     inputs: [shear]

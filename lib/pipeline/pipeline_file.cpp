@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kFileKeys = {"description", "vars", "config", "stages", "check", "golden"};
-const std::vector<std::string> kStageKeys = {"description", "program", "foreach", "inputs", "config", "set"};
+const std::vector<std::string> kStageKeys = {"description", "program", "foreach", "inputs", "config", "set", "sections"};
 const std::vector<std::string> kInputKeys = {"stage", "where"};
 const std::vector<std::string> kToleranceKeys = {"absolute", "relative"};
 
@@ -237,6 +237,23 @@ std::vector<InputDecl> read_inputs(const MapEntry& entry) {
   return inputs;
 }
 
+// `sections: [specimen, pack, ...]`: names of top-level config sections.
+std::vector<std::string> read_sections(const MapEntry& entry) {
+  const YAML::Node& list = entry.value.node;
+  if (!list.IsSequence() || list.size() == 0)
+    fail(entry.value_at(), "sections must be a non-empty list of config section names such as [shear, material], not " +
+                               show(list));
+  std::vector<std::string> sections;
+  for (const auto& element : list) {
+    const SourceNode item{element, entry.value.file};
+    const std::string name = scalar_text(item, entry.value_at(), "a section name", "a config section such as shear");
+    if (std::find(sections.begin(), sections.end(), name) != sections.end())
+      fail(item.where(entry.value_at()), "section '" + name + "' is listed twice");
+    sections.push_back(name);
+  }
+  return sections;
+}
+
 // `set:` keys are dotted paths into the configuration, as a program's --set.
 std::vector<SetDecl> read_sets(const MapEntry& section) {
   std::vector<SetDecl> sets;
@@ -264,7 +281,7 @@ StageDecl read_stage(const MapEntry& entry, const Variables& vars, const std::st
                            "' is not a stage name, expected letters, digits, _ and -, "
                            "starting with a letter or _");
   }
-  StageDecl stage{entry.key, entry.key_at, {}, {}, {}, {YAML::Node(YAML::NodeType::Null), entry.value.file}, {}};
+  StageDecl stage{entry.key, entry.key_at, {}, {}, {}, {YAML::Node(YAML::NodeType::Null), entry.value.file}, {}, {}};
   const std::string what = "stage '" + entry.key + "'";
   if (!entry.value.node.IsMap()) {
     fail(entry.value_at(), what + " must be a mapping with a program, not " + show(entry.value.node));
@@ -288,8 +305,16 @@ StageDecl read_stage(const MapEntry& entry, const Variables& vars, const std::st
       stage.config = read_config(key, directory);
     } else if (key.key == "set") {
       stage.sets = read_sets(key);
+    } else if (key.key == "sections") {
+      stage.sections = read_sections(key);
     }
   }
+  // A set into a section the stage does not get would vanish silently.
+  if (!stage.sections.empty())
+    for (const SetDecl& set : stage.sets)
+      if (std::find(stage.sections.begin(), stage.sections.end(), set.path.front()) == stage.sections.end())
+        fail(set.where, "set key in section '" + set.path.front() + "', which " + what +
+                            " does not get: its sections are limited to the list under 'sections'");
   if (stage.program.empty()) fail(entry.key_at, what + " has no program, expected 'program: NAME' such as triax-shear");
   return stage;
 }

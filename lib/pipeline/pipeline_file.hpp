@@ -52,6 +52,10 @@ struct StageDecl {
   std::vector<InputDecl> inputs;
   SourceNode config;  // null when absent; from a file, its file is that file
   std::vector<SetDecl> sets;
+  // `sections:`: the top-level config sections the program reads; the run
+  // gets (and its key hashes) only those, so that a change to another
+  // stage's section does not rerun it. Empty: every section.
+  std::vector<std::string> sections;
 };
 
 struct PipelineFile {

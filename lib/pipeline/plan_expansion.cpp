@@ -48,6 +48,12 @@ std::string run_config(const PipelineFile& file, const StageDecl& stage, const V
   YAML::Node config = substitute(file.config, variables);
   if (!stage.config.node.IsNull()) config.reset(merged(config, substitute(stage.config, variables)));
   for (const auto& set : stage.sets) config.reset(with_value_at(config, set.path, substitute(set.value, variables)));
+  if (!stage.sections.empty() && config.IsMap()) {
+    YAML::Node kept(YAML::NodeType::Map);
+    for (const auto& section : stage.sections)
+      if (config[section]) kept[section] = config[section];
+    config.reset(kept);
+  }
   return canonical_yaml(config);
 }
 

@@ -290,5 +290,41 @@ TEST_F(PlanExpansionTest, QuotingInTheFileDoesNotChangeTheConfig) {
   EXPECT_EQ(plain.runs[0].config_yaml, "x: 100\ny: abc\n");
 }
 
+TEST_F(PlanExpansionTest, SectionsKeepOnlyWhatTheStageReads) {
+  write("base.yaml", kBaseConfig);
+  const char* const file = R"(config: base.yaml
+stages:
+  pack:
+    program: triax-pack
+    sections: [specimen, material]
+    set: {specimen.coarse_count: 7}
+  shear:
+    program: triax-shear
+    inputs: [pack]
+)";
+  const Plan plan = load(file);
+  const YAML::Node pack = YAML::Load(plan.run("pack").config_yaml);
+  EXPECT_EQ(pack["specimen"]["coarse_count"].as<int>(), 7);
+  EXPECT_EQ(pack["material"]["friction"].as<double>(), 0.5);
+  EXPECT_FALSE(pack["shear"]) << plan.run("pack").config_yaml;
+  EXPECT_TRUE(YAML::Load(plan.run("shear").config_yaml)["shear"]);
+  // A shear key changed in the base config leaves the pack's config (its key) alone.
+  std::string base = kBaseConfig;
+  base.replace(base.find("final_axial_strain: 0.20"), 24, "final_axial_strain: 0.10");
+  write("base.yaml", base);
+  const Plan changed = load(file);
+  EXPECT_EQ(changed.run("pack").config_yaml, plan.run("pack").config_yaml);
+  EXPECT_NE(changed.run("shear").config_yaml, plan.run("shear").config_yaml);
+  // A set into a section the stage does not get is refused where it is written.
+  EXPECT_TRUE(testing::contains(error(R"(stages:
+  pack:
+    program: triax-pack
+    sections: [specimen]
+    set: {shear.final_axial_strain: 0.1}
+)"), "pipe.yaml:5:11: set key in section 'shear'"));
+  EXPECT_TRUE(testing::contains(error("stages:\n  pack:\n    program: triax-pack\n    sections: shear\n"),
+                       "pipe.yaml:4:15: sections must be a non-empty list"));
+}
+
 }  // namespace
 }  // namespace triax::pipeline
