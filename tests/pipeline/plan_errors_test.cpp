@@ -21,7 +21,7 @@ TEST_F(PlanErrorTest, UnknownTopLevelKey) {
 
 TEST_F(PlanErrorTest, UnknownStageKey) {
   EXPECT_EQ(error("stages:\n  a:\n    program: p\n    input: [b]\n"),
-            "pipe.yaml:4:5: unknown key 'input' (expected one of: description, program, foreach, inputs, config, set)");
+            "pipe.yaml:4:5: unknown key 'input' (expected one of: description, program, foreach, inputs, config, set, sections)");
 }
 
 TEST_F(PlanErrorTest, MissingProgram) {
