@@ -30,23 +30,23 @@ runs:
     quantities:
       /consolidation/void_ratio: [0.4664249040886905, 0.46433782743245394, 0.46195504850390773, 0.453495476289172, 0.4302697640085508]
   fit:
-    output: "2595b937f25c1dd0"
+    output: "867074b0dbb02f3d"
     quantities:
-      /peaks/peak_stress_ratio: [0.9743795929755567, 1.076698156108393, 0.8314376177729312, 0.8113251806223566, 0.7577475350923982, 1.8989676274246918, 1.5397723871536686, 1.414702360555716, 1.2553498065989759, 1.1565749249565402, 1.717368250766615, 1.5265661606192047, 1.5643739510383274, 1.4676094947529756, 1.309671193339277, 1.5487435414979307, 1.4407857989346633, 1.5814383858840855, 1.5835111390077083, 1.4480891914139251, 1.4923211155458205, 1.4315930670281343, 1.3296494552890228, 1.2994516078523421, 1.3637325983726942, 1.2115961559362378, 1.2102450933678939, 1.234708402787601, 1.195946179362235, 1.1551494997607843, 1.4158122563075528, 1.3550412390942346, 1.3637536069793534, 1.4253935064322871, 1.4274747039249267]
+      /peaks/peak_stress_ratio: [0.8847394213645722, 0.9484474027954946, 0.8194826244728146, 0.763497109637805, 0.7385010805536298, 1.80495817850978, 1.5267622971809256, 1.3269732451756846, 1.2670688275089752, 1.1608645815889136, 1.6393640409081809, 1.3650749668736943, 1.4210475710135881, 1.4151906574774493, 1.2781734177138586, 1.4920407663828659, 1.4496731039370945, 1.5301954269445575, 1.547574858290319, 1.4385387959284401, 1.4369761411089985, 1.3997615652554154, 1.3426377215760876, 1.248873738812326, 1.3257433849990357, 1.191939284295825, 1.169547449248726, 1.2680781680865598, 1.178053099875047, 1.1221468206756144, 1.425966279340208, 1.3100669046056264, 1.3294956772177235, 1.3765887179262624, 1.4324796361727854]
   micro[f=0.05]:
-    output: "24b685284f95ca5a"
+    output: "dd62a13b3b129276"
   micro[f=0.0]:
-    output: "f13cff88534a00d5"
+    output: "6889702040651e42"
   micro[f=0.10]:
-    output: "e97b5b616a292e7c"
+    output: "24beaec1a400b729"
   micro[f=0.15]:
-    output: "dbfcacd3d81f3f9d"
+    output: "2c65a53313e3ecb0"
   micro[f=0.20]:
-    output: "ecc87d6be9e292fd"
+    output: "d60af6d711a913c1"
   micro[f=0.25]:
-    output: "02c09e8fc568b49c"
+    output: "90085da2a5bff700"
   micro[f=0.30]:
-    output: "12b4eb1fbcbdf320"
+    output: "18d84b431e33c293"
   pack[f=0.05]:
     output: "34cd514c44d094f0"
     quantities:
@@ -76,142 +76,142 @@ runs:
     quantities:
       void_ratio: 0.4664251436882509
   shear[f=0.0,p=1000]:
-    output: "21a514eba37ed61a"
+    output: "8fb24606c0e6899e"
     quantities:
-      peak_stress_ratio: 0.7577475350923982
+      peak_stress_ratio: 0.7385010805536298
   shear[f=0.0,p=100]:
-    output: "cd5fe3995f6794e1"
+    output: "be3473038d453ac1"
     quantities:
-      peak_stress_ratio: 0.8314376177729312
+      peak_stress_ratio: 0.8194826244728146
   shear[f=0.0,p=10]:
-    output: "9889635b536acddb"
+    output: "1b918c6f28a9f52e"
     quantities:
-      peak_stress_ratio: 0.9743795929755567
+      peak_stress_ratio: 0.8847394213645722
   shear[f=0.0,p=300]:
-    output: "c80f96df297a82f1"
+    output: "fe8e10bf9b22330c"
     quantities:
-      peak_stress_ratio: 0.8113251806223566
+      peak_stress_ratio: 0.763497109637805
   shear[f=0.0,p=50]:
-    output: "51f5eb6264f32924"
+    output: "bcec7ab7035d24e5"
     quantities:
-      peak_stress_ratio: 1.076698156108393
+      peak_stress_ratio: 0.9484474027954946
   shear[f=0.05,p=1000]:
-    output: "27e94162fd231bab"
+    output: "20fc005e0506c501"
     quantities:
-      peak_stress_ratio: 1.1565749249565402
+      peak_stress_ratio: 1.1608645815889136
   shear[f=0.05,p=100]:
-    output: "01e0ad0d569506f0"
+    output: "62a174f932fd6a95"
     quantities:
-      peak_stress_ratio: 1.414702360555716
+      peak_stress_ratio: 1.3269732451756846
   shear[f=0.05,p=10]:
-    output: "8c57927509878d66"
+    output: "1536db137d326e14"
     quantities:
-      peak_stress_ratio: 1.8989676274246918
+      peak_stress_ratio: 1.80495817850978
   shear[f=0.05,p=300]:
-    output: "25f05e8402fc472a"
+    output: "fe06bd7f8c468121"
     quantities:
-      peak_stress_ratio: 1.2553498065989759
+      peak_stress_ratio: 1.2670688275089752
   shear[f=0.05,p=50]:
-    output: "46ea61c3291e77d2"
+    output: "6ef23c249ccbcacb"
     quantities:
-      peak_stress_ratio: 1.5397723871536686
+      peak_stress_ratio: 1.5267622971809256
   shear[f=0.10,p=1000]:
-    output: "40fe133cd9b1ea1d"
+    output: "e8d5f7bc4da0e4b1"
     quantities:
-      peak_stress_ratio: 1.309671193339277
+      peak_stress_ratio: 1.2781734177138586
   shear[f=0.10,p=100]:
-    output: "52842351d38438be"
+    output: "3854b9a565f8e975"
     quantities:
-      peak_stress_ratio: 1.5643739510383274
+      peak_stress_ratio: 1.4210475710135881
   shear[f=0.10,p=10]:
-    output: "d2fec9d9a2f6a959"
+    output: "b2ac7a8bf0a4ab4d"
     quantities:
-      peak_stress_ratio: 1.717368250766615
+      peak_stress_ratio: 1.6393640409081809
   shear[f=0.10,p=300]:
-    output: "654376bb56f5bce8"
+    output: "4deb461cdd0975a5"
     quantities:
-      peak_stress_ratio: 1.4676094947529756
+      peak_stress_ratio: 1.4151906574774493
   shear[f=0.10,p=50]:
-    output: "7c80c048244ae26e"
+    output: "315a9a5aa6d99353"
     quantities:
-      peak_stress_ratio: 1.5265661606192047
+      peak_stress_ratio: 1.3650749668736943
   shear[f=0.15,p=1000]:
-    output: "097b1bf7b47c99db"
+    output: "44d51bd1615f1254"
     quantities:
-      peak_stress_ratio: 1.4480891914139251
+      peak_stress_ratio: 1.4385387959284401
   shear[f=0.15,p=100]:
-    output: "0bc4b03eef66e996"
+    output: "ac209e278deb098a"
     quantities:
-      peak_stress_ratio: 1.5814383858840855
+      peak_stress_ratio: 1.5301954269445575
   shear[f=0.15,p=10]:
-    output: "0948c0990c5b2e31"
+    output: "4977d9513aedc65b"
     quantities:
-      peak_stress_ratio: 1.5487435414979307
+      peak_stress_ratio: 1.4920407663828659
   shear[f=0.15,p=300]:
-    output: "cb2552c463219140"
+    output: "43065ee714037c11"
     quantities:
-      peak_stress_ratio: 1.5835111390077083
+      peak_stress_ratio: 1.547574858290319
   shear[f=0.15,p=50]:
-    output: "8e42928793bac41d"
+    output: "c4685293ae72eec8"
     quantities:
-      peak_stress_ratio: 1.4407857989346633
+      peak_stress_ratio: 1.4496731039370945
   shear[f=0.20,p=1000]:
-    output: "6a1ce55c27a58cec"
+    output: "f71b1869348ce11e"
     quantities:
-      peak_stress_ratio: 1.3637325983726942
+      peak_stress_ratio: 1.3257433849990357
   shear[f=0.20,p=100]:
-    output: "9b773eda565246c5"
+    output: "3280e6cf137428b2"
     quantities:
-      peak_stress_ratio: 1.3296494552890228
+      peak_stress_ratio: 1.3426377215760876
   shear[f=0.20,p=10]:
-    output: "633f92fb5542e3c9"
+    output: "e994fa47c94252bf"
     quantities:
-      peak_stress_ratio: 1.4923211155458205
+      peak_stress_ratio: 1.4369761411089985
   shear[f=0.20,p=300]:
-    output: "fca61d982c4e5571"
+    output: "4b8da75644eed4cc"
     quantities:
-      peak_stress_ratio: 1.2994516078523421
+      peak_stress_ratio: 1.248873738812326
   shear[f=0.20,p=50]:
-    output: "5cf2e19717dc8c2f"
+    output: "2d3b838a5e421dd3"
     quantities:
-      peak_stress_ratio: 1.4315930670281343
+      peak_stress_ratio: 1.3997615652554154
   shear[f=0.25,p=1000]:
-    output: "a973be5c62dad80f"
+    output: "758ea24de8496eb9"
     quantities:
-      peak_stress_ratio: 1.1551494997607843
+      peak_stress_ratio: 1.1221468206756144
   shear[f=0.25,p=100]:
-    output: "15bb946b023e49c2"
+    output: "3cdc25e0517b8c52"
     quantities:
-      peak_stress_ratio: 1.234708402787601
+      peak_stress_ratio: 1.2680781680865598
   shear[f=0.25,p=10]:
-    output: "eb5d3b8405efb891"
+    output: "442990ddda003799"
     quantities:
-      peak_stress_ratio: 1.2115961559362378
+      peak_stress_ratio: 1.191939284295825
   shear[f=0.25,p=300]:
-    output: "d99c56457292ce14"
+    output: "6abc90e337906a7f"
     quantities:
-      peak_stress_ratio: 1.195946179362235
+      peak_stress_ratio: 1.178053099875047
   shear[f=0.25,p=50]:
-    output: "081d99c5baba7ee9"
+    output: "19d0dc4fd77cd55a"
     quantities:
-      peak_stress_ratio: 1.2102450933678939
+      peak_stress_ratio: 1.169547449248726
   shear[f=0.30,p=1000]:
-    output: "89596951168f35b9"
+    output: "b50f02df2205a123"
     quantities:
-      peak_stress_ratio: 1.4274747039249267
+      peak_stress_ratio: 1.4324796361727854
   shear[f=0.30,p=100]:
-    output: "b1d83a007363e63b"
+    output: "c2d25a9d37bda086"
     quantities:
-      peak_stress_ratio: 1.3637536069793534
+      peak_stress_ratio: 1.3294956772177235
   shear[f=0.30,p=10]:
-    output: "6dd1ac9e036c48e2"
+    output: "b3e5477a74866c6f"
     quantities:
-      peak_stress_ratio: 1.4158122563075528
+      peak_stress_ratio: 1.425966279340208
   shear[f=0.30,p=300]:
-    output: "67e30bb8b85cf8e5"
+    output: "f9cc0ef88e1433ad"
     quantities:
-      peak_stress_ratio: 1.4253935064322871
+      peak_stress_ratio: 1.3765887179262624
   shear[f=0.30,p=50]:
-    output: "d06e8461451d3b33"
+    output: "dab587995ac57c71"
     quantities:
-      peak_stress_ratio: 1.3550412390942346
+      peak_stress_ratio: 1.3100669046056264
