@@ -47,6 +47,13 @@ triax_test(fit_test
   fit/peaks_test.cpp
 )
 
+# The report tests run gnuplot (Debian: gnuplot-nox) and fail without it.
+set(TRIAX_TEST_LIBS triax_report)
+triax_test(report_test
+  # report_test sources
+  report/figure_test.cpp
+)
+
 set(TRIAX_TEST_LIBS triax_stage)
 triax_test(stage_test
   stages/consolidate_test.cpp
