@@ -51,7 +51,7 @@ add_subdirectory(pipeline)
 
 # `cmake --install` puts every program in one bin/, where triax finds the
 # stages beside itself.
-install(TARGETS triax triax-pack triax-consolidate triax-shear triax-micro triax-fit triax-bench
+install(TARGETS triax triax-pack triax-consolidate triax-shear triax-micro triax-fit triax-report triax-bench
         RUNTIME DESTINATION bin)
 
 enable_testing()

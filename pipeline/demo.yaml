@@ -56,6 +56,10 @@ stages:
     inputs: [shear]
     set:
       fit.undetermined: skip
+  report:
+    program: triax-report
+    sections: [report]
+    inputs: [pack, consolidate, shear, micro, fit]
 check:
   pack:
     void_ratio: {relative: 1.0e-3}
@@ -65,3 +69,5 @@ check:
     peak_stress_ratio: {relative: 0.03}
   fit:
     /peaks/peak_stress_ratio: {relative: 0.03}
+  report:
+    /figures/series: {absolute: 0}

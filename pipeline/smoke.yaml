@@ -40,6 +40,10 @@ stages:
     inputs: [shear]
     set:
       fit.undetermined: skip   # noise-like smoke peaks: say what cannot be fitted, do not fail
+  report:
+    program: triax-report
+    sections: [report]
+    inputs: [pack, consolidate, shear, micro, fit]
 check:
   pack:
     void_ratio: {relative: 1.0e-9}
@@ -52,3 +56,7 @@ check:
     /summary/skeleton_void_ratio: {relative: 1.0e-9}
   fit:
     /peaks/peak_stress_ratio: {relative: 1.0e-9}
+  report:
+    /peaks/peak_stress_ratio: {relative: 1.0e-9}
+    /compared/run: {relative: 1.0e-9}
+    /figures/series: {absolute: 0}

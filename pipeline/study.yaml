@@ -49,3 +49,7 @@ stages:
     program: triax-fit
     sections: [fit]
     inputs: [shear]
+  report:
+    program: triax-report
+    sections: [report]
+    inputs: [pack, consolidate, shear, micro, fit]

@@ -13,6 +13,7 @@
 #include "io/config.hpp"
 #include "io/engine_config.hpp"
 #include "io/state_file.hpp"
+#include "io/text_file.hpp"
 
 namespace triax::fit {
 namespace {
@@ -39,17 +40,6 @@ void check_range(const Quantity& q, double value, const std::string& where) {
       << q.units;
     throw InputError(m.str());
   }
-}
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) {
-    const auto a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
-    cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-  }
-  if (!line.empty() && line.back() == ',') cells.emplace_back();  // getline drops a trailing empty cell
-  return cells;
 }
 
 bool blank(const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; }
@@ -83,7 +73,7 @@ std::vector<Peak> read_peaks_csv(const std::string& path, std::size_t input) {
   }
   if (blank(line)) throw InputError(path + ": empty file, expected a header line naming the columns " + needed_columns());
   const std::string at_header = path + ":" + std::to_string(number);
-  const std::vector<std::string> header = split_csv_line(line);
+  const std::vector<std::string> header = io::split_csv_line(line);
   std::array<std::size_t, 3> column{};
   for (std::size_t k = 0; k < kQuantities.size(); ++k) {
     const auto count = std::count(header.begin(), header.end(), kQuantities[k].column);
@@ -99,7 +89,7 @@ std::vector<Peak> read_peaks_csv(const std::string& path, std::size_t input) {
     ++number;
     if (blank(line)) continue;
     const std::string where = path + ":" + std::to_string(number);
-    const std::vector<std::string> cells = split_csv_line(line);
+    const std::vector<std::string> cells = io::split_csv_line(line);
     std::array<double, 3> value{};
     for (std::size_t k = 0; k < kQuantities.size(); ++k) {
       const Quantity& q = kQuantities[k];

@@ -13,27 +13,12 @@
 #include "io/text_file.hpp"
 
 namespace triax::io {
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) {
-    const auto a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
-    cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-  }
-  return cells;
-}
-
-}  // namespace
-
 dem::ParticleSet read_sphere_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the sphere CSV file");
   std::string line;
   if (!std::getline(in, line)) throw InputError(path + ": empty file, expected a header x,y,z,r[,fraction]");
-  const auto header = split(line);
+  const auto header = split_csv_line(line);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     return it == header.end() ? -1 : static_cast<int>(it - header.begin());
@@ -46,7 +31,7 @@ dem::ParticleSet read_sphere_csv(const std::string& path) {
   std::vector<int> fraction;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto cells = split(line);
+    const auto cells = split_csv_line(line);
     const auto value = [&](int c, const char* name) {
       if (c >= static_cast<int>(cells.size()))
         throw InputError(path + ":" + std::to_string(number) + ": column " + name + " is missing");

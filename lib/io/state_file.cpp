@@ -529,6 +529,11 @@ std::string read_string_attribute(const std::string& path, const std::string& gr
   return read_group_attribute(path, group, name, [&](hid_t g) { return hdf5::read_string_attribute(g, name); });
 }
 
+std::vector<std::string> read_string_array_attribute(const std::string& path, const std::string& group,
+                                                     const std::string& name) {
+  return read_group_attribute(path, group, name, [&](hid_t g) { return hdf5::read_string_array_attribute(g, name); });
+}
+
 std::vector<std::string> list_groups(const std::string& path, const std::string& parent) {
   return reading(path, [&] {
     // A StateReader opens and checks the file and the group; nothing more.

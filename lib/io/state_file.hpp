@@ -137,6 +137,9 @@ StateLabel read_state_label(const std::string& path, const std::string& group = 
 bool has_attribute(const std::string& path, const std::string& group, const std::string& name);
 double read_double_attribute(const std::string& path, const std::string& group, const std::string& name);
 std::string read_string_attribute(const std::string& path, const std::string& group, const std::string& name);
+// A string array attribute (e.g. /summary's "groups"), one string per element.
+std::vector<std::string> read_string_array_attribute(const std::string& path, const std::string& group,
+                                                     const std::string& name);
 
 // The names of the groups directly below `parent` (e.g. "/states"), in
 // HDF5's name order (lexicographic: "100000" before "20000"). InputError if

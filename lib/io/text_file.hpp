@@ -28,4 +28,9 @@ struct CsvTable {
 };
 std::string csv_number(double value);
 
+// The cells of one CSV line, split at commas and trimmed of blanks; a
+// trailing comma gives a trailing empty cell. (No quoting: triax's CSVs
+// hold numbers and plain words.)
+std::vector<std::string> split_csv_line(const std::string& line);
+
 }  // namespace triax::io

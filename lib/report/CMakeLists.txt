@@ -1,9 +1,31 @@
-# lib/report: what triax-report draws and writes: figures as plain values
-# (figure.hpp) and their gnuplot scripts and pictures (gnuplot.hpp).
+# lib/report: what triax-report draws and writes: the study's artifacts read
+# (study_inputs), the paper's numbers (published, from data/), figures as
+# plain values (figure, study_figures) and their gnuplot scripts and
+# pictures (gnuplot), the comparison tables, the page and report.h5.
+#
+# data/ is compiled in (published.hpp): CMake reads the files into a
+# generated source, and reconfigures when one of them changes.
+set(TRIAX_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${TRIAX_DATA_DIR}/table3_specimens.csv
+  ${TRIAX_DATA_DIR}/eq10_published_fit.yaml
+  ${TRIAX_DATA_DIR}/published_quotes.csv)
+file(READ ${TRIAX_DATA_DIR}/table3_specimens.csv TRIAX_TABLE3_CSV)
+file(READ ${TRIAX_DATA_DIR}/eq10_published_fit.yaml TRIAX_EQ10_YAML)
+file(READ ${TRIAX_DATA_DIR}/published_quotes.csv TRIAX_QUOTES_CSV)
+configure_file(published_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/published_data.cpp @ONLY)
+
 add_library(triax_report STATIC
   figure.cpp
   gnuplot.cpp
+  published.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/published_data.cpp
+  report_artifact.cpp
+  report_page.cpp
+  report_tables.cpp
+  study_figures.cpp
+  study_inputs.cpp
 )
 target_include_directories(triax_report PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-# triax_io for write_text_atomically (gnuplot.cpp only).
-target_link_libraries(triax_report PRIVATE triax_io)
+# fit for the criteria's formulas (the fitted curves), io for the artifacts.
+target_link_libraries(triax_report PUBLIC triax_io triax_fit yaml-cpp)

@@ -5,8 +5,9 @@ add_library(triax_stage
   micro_stage.cpp
   fit_stage.cpp
   pack_stage.cpp
+  report_stage.cpp
   shear_stage.cpp
   stage_options.cpp
 )
 target_include_directories(triax_stage PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(triax_stage PUBLIC triax_io triax_protocols triax_analysis triax_fit)
+target_link_libraries(triax_stage PUBLIC triax_io triax_protocols triax_analysis triax_fit triax_report)

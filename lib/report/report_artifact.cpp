@@ -1,0 +1,46 @@
+#include "report/report_artifact.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace triax::report {
+
+void write_report_artifact(io::ArtifactWriter& writer, const StudyInputs& study, const ReportTables& tables,
+                           const std::vector<Figure>& figures, const Published& published) {
+  writer.set_attribute("/", "stage", "report");
+  writer.set_attribute("/", "figures", figures.size());
+  writer.set_attribute("/", "inputs", study.files.size());
+
+  std::vector<std::vector<double>> rows;
+  std::vector<std::string> quantities;
+  for (const ComparedValue& c : tables.compared) {
+    rows.push_back({c.fines_content, c.confining_pressure_kpa, c.published, c.run, double(c.input)});
+    quantities.push_back(c.quantity);
+  }
+  writer.write_table("/compared", {"fines_content", "confining_pressure_kpa", "published", "run", "input"}, rows,
+                     {"1", "kPa", "1", "1", "1"});
+  writer.set_attribute("/compared", "quantities", quantities);
+
+  rows.clear();
+  for (const ShearRun& s : study.shears)
+    rows.push_back({s.fines_content, s.confining_pressure / 1e3, s.peak_stress_ratio, double(s.input)});
+  writer.write_table("/peaks", {"fines_content", "confining_pressure_kpa", "peak_stress_ratio", "input"}, rows,
+                     {"1", "kPa", "1", "1"});
+
+  std::vector<std::string> names;
+  std::vector<std::int32_t> series;
+  for (const Figure& f : figures) {
+    names.push_back(f.name);
+    series.push_back(static_cast<std::int32_t>(f.series.size()));
+  }
+  writer.write_int32s("/figures/series", {series.size()}, series, "1");
+  if (!names.empty()) writer.set_attribute("/figures", "names", names);
+
+  const Eq10Published& e = published.eq10;
+  writer.create_group("/published_eq10");
+  for (const auto& [name, value] : {std::pair{"A", e.A}, std::pair{"a_f_kpa", e.a_f_kpa}, std::pair{"b_f_kpa", e.b_f_kpa},
+                                    std::pair{"c_f", e.c_f}, std::pair{"eta_f", e.eta_f}, std::pair{"r2", e.r2}})
+    writer.set_attribute("/published_eq10", name, value);
+}
+
+}  // namespace triax::report

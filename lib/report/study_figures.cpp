@@ -1,0 +1,424 @@
+#include "report/study_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+#include "fit/criteria.hpp"
+#include "io/checkpoint_file.hpp"
+
+namespace triax::report {
+namespace {
+
+constexpr double kPa = 1e3;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+const char* const kPressureLabel = "confining pressure σ_c (kPa)";
+const char* const kAxialStrainLabel = "axial strain ε_a (%)";
+
+std::string kpa_label(double pascals) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g kPa", pascals / kPa);
+  return text;
+}
+
+std::string kpa_stem(double pascals) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%gkpa", pascals / kPa);
+  std::string s = text;
+  std::replace(s.begin(), s.end(), '.', 'p');
+  return s;
+}
+
+std::string fines_stem(double f) {
+  char text[32];
+  std::snprintf(text, sizeof text, "fc%g", std::round(f * 1000) / 10);
+  std::string s = text;
+  std::replace(s.begin(), s.end(), '.', 'p');
+  return s;
+}
+
+std::vector<double> scaled(std::vector<double> v, double factor) {
+  for (double& x : v) x *= factor;
+  return v;
+}
+
+Series series(std::string title, Series::Style style, std::vector<double> x, std::vector<double> y,
+              std::size_t panel = 0) {
+  Series s;
+  s.title = std::move(title);
+  s.style = style;
+  s.x = std::move(x);
+  s.y = std::move(y);
+  s.panel = panel;
+  return s;
+}
+
+Figure figure(std::string name, std::string title, std::string caption, std::vector<Panel> panels) {
+  Figure f;
+  f.name = std::move(name);
+  f.title = std::move(title);
+  f.caption = std::move(caption);
+  f.panels = std::move(panels);
+  return f;
+}
+
+Panel panel(std::string x, std::string y, bool log_x = false) {
+  Panel p;
+  p.x.label = std::move(x);
+  p.x.log = log_x;
+  p.y.label = std::move(y);
+  return p;
+}
+
+// Fig. 5, 7, 8: one consolidation column against pressure, per f_c.
+Figure consolidation_figure(const StudyInputs& study, std::string name, std::string title, std::string caption,
+                            const std::string& column, const std::string& y_label, bool skip_no_fines) {
+  Figure f = figure(std::move(name), std::move(title), std::move(caption), {panel(kPressureLabel, y_label, true)});
+  for (const ConsolidationRun& c : study.consolidations) {
+    if (skip_no_fines && c.fine == 0) continue;
+    f.series.push_back(series(fines_label(c.fines_content), Series::Style::linespoints,
+                              scaled(c.path.column("pressure"), 1 / kPa), c.path.column(column)));
+  }
+  return f;
+}
+
+// Fig. 9: e and e* against f_c at the lowest and the highest pressure.
+Figure void_ratio_vs_fines(const StudyInputs& study) {
+  Figure f = figure("fig09_void_ratios_vs_fines", "Fig. 9: void ratio and skeleton void ratio against fines content",
+                    "Global (e) and skeleton (e*, rattlers counted as voids) void ratios at the lowest and the "
+                    "highest consolidation pressure.",
+                    {panel("fines content f_c (%)", "void ratio")});
+  double lowest = std::numeric_limits<double>::infinity(), highest = 0;
+  for (const ConsolidationRun& c : study.consolidations)
+    for (double p : c.path.column("pressure")) lowest = std::min(lowest, p), highest = std::max(highest, p);
+  std::vector<double> pressures = {lowest};
+  if (highest > lowest) pressures.push_back(highest);
+  for (const double p : pressures)
+    for (const auto& [column, symbol] : {std::pair{"void_ratio", "e"}, std::pair{"skeleton_void_ratio", "e*"}}) {
+      Series s = series(std::string(symbol) + ", " + kpa_label(p),
+                        std::string(symbol) == "e" ? Series::Style::linespoints : Series::Style::dashed, {}, {});
+      for (const ConsolidationRun& c : study.consolidations) {
+        const std::vector<double> at = c.path.column("pressure"), values = c.path.column(column);
+        for (std::size_t i = 0; i < at.size(); ++i)
+          if (at[i] == p) {
+            s.x.push_back(100 * c.fines_content);
+            s.y.push_back(values[i]);
+          }
+      }
+      f.series.push_back(std::move(s));
+    }
+  return f;
+}
+
+// Fig. 6: share of particles by coordination number, per micro run, at
+// the consolidated state nearest the chosen pressure.
+Figure coordination_figure(const StudyInputs& study, double pressure_kpa) {
+  Figure f = figure("fig06_coordination", "Fig. 6: distribution of coordination numbers",
+                    "Share of all particles with each coordination number (walls included) in the consolidated "
+                    "state nearest " +
+                        kpa_label(pressure_kpa * kPa) + ".",
+                    {panel("coordination number", "share of particles")});
+  for (const MicroRun& m : study.micros) {
+    const std::vector<double> strain = m.summary.column("axial_strain"),
+                              pressure = m.summary.column("confining_pressure"),
+                              fines = m.summary.column("fines_content");
+    std::vector<double> consolidated;
+    for (std::size_t i = 0; i < strain.size(); ++i)
+      if (std::isnan(strain[i])) consolidated.push_back(pressure[i]);
+    if (consolidated.empty()) continue;  // only shear states: nothing at rest
+    const double p = nearest_on_log_scale(consolidated, pressure_kpa * kPa);
+    for (std::size_t i = 0; i < strain.size(); ++i) {
+      if (!std::isnan(strain[i]) || pressure[i] != p) continue;
+      const protocols::Table h = io::read_table(m.path, m.groups[i] + "/coordination_histogram");
+      const NamedTable histogram{h, m.path + ":" + m.groups[i] + "/coordination_histogram"};
+      const std::vector<double> all = histogram.column("all");
+      double total = 0;
+      for (double n : all) total += n;
+      f.series.push_back(series(fines_label(fines[i]) + ", " + kpa_label(p), Series::Style::linespoints,
+                                histogram.column("coordination"), scaled(all, total > 0 ? 1 / total : nan)));
+      break;
+    }
+  }
+  return f;
+}
+
+std::vector<double> sheared_pressures(const StudyInputs& study) {
+  std::set<double> set;
+  for (const ShearRun& s : study.shears) set.insert(s.confining_pressure);
+  return {set.begin(), set.end()};
+}
+
+// The shear at fines content f (within 1e-9: values come from the same
+// list) and pressure p, or null.
+const ShearRun* shear_at(const StudyInputs& study, double fines, double pressure) {
+  for (const ShearRun& s : study.shears)
+    if (s.fines_content == fines && s.confining_pressure == pressure) return &s;
+  return nullptr;
+}
+
+// The fines contents of the shears, each once (exact values).
+std::vector<double> sheared_fines(const StudyInputs& study) {
+  std::set<double> set;
+  for (const ShearRun& s : study.shears) set.insert(s.fines_content);
+  return {set.begin(), set.end()};
+}
+
+std::vector<double> chosen_subnetwork_fines(const StudyInputs& study, const FigureSettings& settings) {
+  std::vector<double> with_fines;
+  for (double f : sheared_fines(study))
+    if (f > 0) with_fines.push_back(f);
+  std::set<double> chosen;
+  if (with_fines.empty()) return {};
+  for (double wanted : settings.subnetwork_fines) {
+    double best = with_fines.front();
+    for (double f : with_fines)
+      if (std::abs(f - wanted) < std::abs(best - wanted)) best = f;
+    chosen.insert(best);
+  }
+  return {chosen.begin(), chosen.end()};
+}
+
+std::vector<double> chosen_curve_pressures(const StudyInputs& study, const FigureSettings& settings) {
+  const std::vector<double> available = sheared_pressures(study);
+  std::set<double> chosen;
+  for (double wanted : settings.curve_pressures_kpa) chosen.insert(nearest_on_log_scale(available, wanted * kPa));
+  return {chosen.begin(), chosen.end()};
+}
+
+// Fig. 10 at one pressure: stress ratio and volumetric strain per f_c.
+Figure stress_ratio_curves(const StudyInputs& study, double pressure) {
+  Figure f = figure("fig10_stress_ratio_" + kpa_stem(pressure),
+                    "Fig. 10: stress ratio and volumetric strain, σ_c = " + kpa_label(pressure),
+                    "Stress ratio q/p from the walls (top) and volumetric strain, contraction positive (bottom), "
+                    "against axial strain, one curve per fines content.",
+                    {panel(kAxialStrainLabel, "stress ratio η = q/p"), panel(kAxialStrainLabel, "volumetric strain ε_v (%)")});
+  for (const ShearRun& s : study.shears) {
+    if (s.confining_pressure != pressure) continue;
+    const std::vector<double> strain = scaled(s.history.column("axial_strain"), 100);
+    f.series.push_back(series(fines_label(s.fines_content), Series::Style::lines, strain,
+                              s.history.column("stress_ratio"), 0));
+    f.series.push_back(series(fines_label(s.fines_content), Series::Style::lines, strain,
+                              scaled(s.history.column("volumetric_strain"), 100), 1));
+  }
+  return f;
+}
+
+// Fig. 12: peaks against pressure per f_c, with the Eq. 9 fits.
+Figure peak_figure(const StudyInputs& study) {
+  Figure f = figure("fig12_peak_stress_ratio", "Fig. 12: peak stress ratio against confining pressure",
+                    "Peak stress ratio of every test (points) and the Eq. 9 fit of each fines content (lines).",
+                    {panel(kPressureLabel, "peak stress ratio η_p", true)});
+  const std::vector<double> pressures = sheared_pressures(study);
+  for (double fines : sheared_fines(study)) {
+    Series s = series(fines_label(fines), Series::Style::points, {}, {});
+    for (const ShearRun& r : study.shears)
+      if (r.fines_content == fines) {
+        s.x.push_back(r.confining_pressure / kPa);
+        s.y.push_back(r.peak_stress_ratio);
+      }
+    f.series.push_back(std::move(s));
+  }
+  if (study.fit && !pressures.empty()) {
+    const double lo = pressures.front() / kPa, hi = pressures.back() / kPa;
+    for (const Eq9Group& g : study.fit->eq9) {
+      Series s = series("Eq. 9 fit, " + fines_label(g.fines_content), Series::Style::lines, {}, {});
+      const double q[3] = {g.A1.value, g.p1_kpa.value, g.eta0.value};
+      for (int i = 0; i <= 60; ++i) {
+        const double sigma = hi > lo ? lo * std::pow(hi / lo, i / 60.0) : lo;
+        s.x.push_back(sigma);
+        s.y.push_back(fit::Eq9::stress_ratio(q, g.fines_content, sigma));
+      }
+      f.series.push_back(std::move(s));
+    }
+  }
+  return f;
+}
+
+// Fig. 14 for one test: the sub-network stress ratios along it.
+Figure subnetwork_curves(const StudyInputs& study, const ShearRun& s) {
+  Figure f = figure("fig14_subnetworks_" + fines_stem(s.fines_content) + "_" + kpa_stem(s.confining_pressure),
+                    "Fig. 14: sub-network stress ratios, " + fines_label(s.fines_content) + ", σ_c = " +
+                        kpa_label(s.confining_pressure),
+                    "Stress ratio carried by coarse-coarse, coarse-fine and fine-fine contacts and the walls "
+                    "(axial-deviator form: the four sum to the contacts' total), with the fines-free test at the "
+                    "same pressure for comparison.",
+                    {panel(kAxialStrainLabel, "stress ratio q^k / p")});
+  const std::vector<double> strain = scaled(s.history.column("axial_strain"), 100);
+  for (const auto& [column, title] :
+       {std::pair{"stress_ratio_contacts", "all contacts"}, std::pair{"stress_ratio_cc", "C-C"},
+        std::pair{"stress_ratio_cf", "C-F"}, std::pair{"stress_ratio_ff", "F-F"},
+        std::pair{"stress_ratio_walls", "ball-wall"}})
+    f.series.push_back(series(title, Series::Style::lines, strain, s.history.column(column)));
+  for (const ShearRun& r : study.shears)
+    if (r.fines_content == 0 && r.confining_pressure == s.confining_pressure)
+      f.series.push_back(series("all contacts, f_c = 0%", Series::Style::dashed,
+                                scaled(r.history.column("axial_strain"), 100),
+                                r.history.column("stress_ratio_contacts")));
+  return f;
+}
+
+// The history row nearest the peak's axial strain.
+std::size_t peak_row(const ShearRun& s) {
+  const std::vector<double> strain = s.history.column("axial_strain");
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < strain.size(); ++i)
+    if (std::abs(strain[i] - s.peak_axial_strain) < std::abs(strain[best] - s.peak_axial_strain)) best = i;
+  return best;
+}
+
+// Fig. 15: CC and CF stress ratios at the peak against pressure.
+Figure subnetworks_at_peak(const StudyInputs& study, const std::vector<double>& fines_list) {
+  Figure f = figure("fig15_subnetworks_at_peak", "Fig. 15: sub-network stress ratios at the peak",
+                    "Stress ratio carried by coarse-coarse and coarse-fine contacts at the peak of each test.",
+                    {panel(kPressureLabel, "stress ratio q^k / p at the peak", true)});
+  for (double fines : fines_list)
+    for (const auto& [column, title] : {std::pair{"stress_ratio_cc", "C-C"}, std::pair{"stress_ratio_cf", "C-F"}}) {
+      Series s = series(std::string(title) + ", " + fines_label(fines), Series::Style::linespoints, {}, {});
+      for (const ShearRun& r : study.shears)
+        if (r.fines_content == fines && r.history.rows() > 0) {
+          s.x.push_back(r.confining_pressure / kPa);
+          s.y.push_back(r.history.column(column)[peak_row(r)]);
+        }
+      f.series.push_back(std::move(s));
+    }
+  return f;
+}
+
+// Fig. 17: p1 and eta0 of the Eq. 9 fits against f_c, with the lines Eq.
+// 10 implies (p1 = a_f f_c + b_f, eta0 = c_f f_c + eta_f).
+Figure fit_parameters(const FitRun& fit, const Published& published) {
+  Figure f = figure("fig17_eq9_parameters", "Fig. 17: Eq. 9 parameters against fines content",
+                    "p1 (top) and η0 (bottom) of the Eq. 9 fit of each fines content, ±1 standard error, with the "
+                    "straight lines of Eq. 10 (p1 = a_f f_c + b_f, η0 = c_f f_c + η_f): published and, when "
+                    "fitted, this run's.",
+                    {panel("fines content f_c (%)", "p1 (kPa)"), panel("fines content f_c (%)", "η0")});
+  Series p1 = series("Eq. 9 fits", Series::Style::error_bars, {}, {}, 0);
+  Series eta0 = series("Eq. 9 fits", Series::Style::error_bars, {}, {}, 1);
+  for (const Eq9Group& g : fit.eq9) {
+    p1.x.push_back(100 * g.fines_content), p1.y.push_back(g.p1_kpa.value), p1.y_error.push_back(g.p1_kpa.stderr_);
+    eta0.x.push_back(100 * g.fines_content), eta0.y.push_back(g.eta0.value),
+        eta0.y_error.push_back(g.eta0.stderr_);
+  }
+  f.series.push_back(std::move(p1));
+  f.series.push_back(std::move(eta0));
+  const auto lines = [&](const std::string& title, Series::Style style, double a_f, double b_f, double c_f,
+                         double eta_f) {
+    Series a = series(title, style, {0, 30}, {b_f, 30 * a_f / 100 + b_f}, 0);
+    Series b = series(title, style, {0, 30}, {eta_f, 30 * c_f / 100 + eta_f}, 1);
+    f.series.push_back(std::move(a));
+    f.series.push_back(std::move(b));
+  };
+  const Eq10Published& e = published.eq10;
+  lines("published Eq. 10", Series::Style::dashed, e.a_f_kpa, e.b_f_kpa, e.c_f, e.eta_f);
+  if (fit.eq10)
+    lines("this run's Eq. 10", Series::Style::lines, fit.eq10->a_f_kpa.value, fit.eq10->b_f_kpa.value,
+          fit.eq10->c_f.value, fit.eq10->eta_f.value);
+  return f;
+}
+
+// Fig. 18: the fitted Eq. 10 surface with every test's peak.
+Figure eq10_surface(const StudyInputs& study, const Eq10Result& eq10) {
+  Figure f = figure("fig18_eq10_surface", "Fig. 18: Eq. 10, peak stress ratio against σ_c and f_c",
+                    "The fitted Eq. 10 (mesh) and every test's peak stress ratio (points).", {});
+  f.three_d = true;
+  Panel p = panel(kPressureLabel, "fines content f_c (%)", true);
+  p.z.label = "peak stress ratio η_p";
+  f.panels.push_back(p);
+  const std::vector<double> pressures = sheared_pressures(study);
+  const double lo = pressures.front() / kPa, hi = pressures.back() / kPa;
+  double fines_hi = 0;
+  for (const ShearRun& r : study.shears) fines_hi = std::max(fines_hi, r.fines_content);
+  const double q[5] = {eq10.A.value, eq10.a_f_kpa.value, eq10.b_f_kpa.value, eq10.c_f.value, eq10.eta_f.value};
+  Series mesh = series("Eq. 10 fit", Series::Style::surface, {}, {});
+  constexpr int kRows = 13, kColumns = 25;
+  mesh.grid_rows = kRows;
+  for (int i = 0; i < kRows; ++i)
+    for (int j = 0; j < kColumns; ++j) {
+      const double fines = fines_hi * i / (kRows - 1);
+      const double sigma = hi > lo ? lo * std::pow(hi / lo, j / double(kColumns - 1)) : lo;
+      mesh.x.push_back(sigma), mesh.y.push_back(100 * fines),
+          mesh.z.push_back(fit::Eq10::stress_ratio(q, fines, sigma));
+    }
+  f.series.push_back(std::move(mesh));
+  Series points = series("tests", Series::Style::points, {}, {});
+  for (const ShearRun& r : study.shears)
+    points.x.push_back(r.confining_pressure / kPa), points.y.push_back(100 * r.fines_content),
+        points.z.push_back(r.peak_stress_ratio);
+  f.series.push_back(std::move(points));
+  return f;
+}
+
+}  // namespace
+
+std::string fines_label(double fines_content) {
+  char text[32];
+  const double percent = std::round(fines_content * 1000) / 10;  // 0.1 % resolution
+  std::snprintf(text, sizeof text, "f_c = %g%%", percent);
+  return text;
+}
+
+double nearest_on_log_scale(const std::vector<double>& available, double wanted) {
+  double best = available.front();
+  for (double a : available)
+    if (std::abs(std::log(a / wanted)) < std::abs(std::log(best / wanted)) ||
+        (std::abs(std::log(a / wanted)) == std::abs(std::log(best / wanted)) && a < best))
+      best = a;
+  return best;
+}
+
+FigurePlan study_figures(const StudyInputs& study, const Published& published, const FigureSettings& settings) {
+  FigurePlan plan;
+  if (study.consolidations.empty()) {
+    plan.not_drawn.push_back("Figs. 5, 7, 8, 9: need triax-consolidate artifacts");
+  } else {
+    plan.figures.push_back(consolidation_figure(
+        study, "fig05_void_ratio", "Fig. 5: void ratio during isotropic consolidation",
+        "Global void ratio e against the consolidation pressure, one curve per fines content.", "void_ratio",
+        "void ratio e", false));
+    plan.figures.push_back(consolidation_figure(
+        study, "fig07_skeleton_void_ratio", "Fig. 7: skeleton void ratio during consolidation",
+        "Skeleton void ratio e* (Eq. 5: rattlers counted as voids) against the consolidation pressure.",
+        "skeleton_void_ratio", "skeleton void ratio e*", false));
+    plan.figures.push_back(consolidation_figure(
+        study, "fig08_fines_rattlers", "Fig. 8: share of fines that are rattlers",
+        "Share of the fine particles with fewer than 4 contacts, against the consolidation pressure.",
+        "rattler_fraction_fines", "rattler share of fines", true));
+    plan.figures.push_back(void_ratio_vs_fines(study));
+  }
+  if (study.micros.empty())
+    plan.not_drawn.push_back("Fig. 6: needs triax-micro artifacts");
+  else
+    plan.figures.push_back(coordination_figure(study, settings.coordination_pressure_kpa));
+  if (study.shears.empty()) {
+    plan.not_drawn.push_back("Figs. 10, 12, 14, 15, 18: need triax-shear artifacts");
+  } else {
+    const std::vector<double> curve_pressures = chosen_curve_pressures(study, settings);
+    for (double p : curve_pressures) plan.figures.push_back(stress_ratio_curves(study, p));
+    plan.figures.push_back(peak_figure(study));
+    const std::vector<double> fines = chosen_subnetwork_fines(study, settings);
+    if (fines.empty()) plan.not_drawn.push_back("Figs. 14, 15: need shear tests with fines");
+    for (double p : curve_pressures)
+      for (double f : fines)
+        if (const ShearRun* s = shear_at(study, f, p)) plan.figures.push_back(subnetwork_curves(study, *s));
+    if (!fines.empty()) plan.figures.push_back(subnetworks_at_peak(study, fines));
+  }
+  if (!study.fit) {
+    plan.not_drawn.push_back("Figs. 17, 18: need a triax-fit artifact");
+  } else {
+    if (study.fit->eq9.empty())
+      plan.not_drawn.push_back("Fig. 17: the fit determined no Eq. 9 group");
+    else
+      plan.figures.push_back(fit_parameters(*study.fit, published));
+    if (!study.fit->eq10)
+      plan.not_drawn.push_back("Fig. 18: Eq. 10 was not fitted (" + study.fit->eq10_skipped + ")");
+    else if (study.shears.empty())
+      plan.not_drawn.push_back("Fig. 18: needs the triax-shear artifacts for its points");
+    else
+      plan.figures.push_back(eq10_surface(study, *study.fit->eq10));
+  }
+  return plan;
+}
+
+}  // namespace triax::report

@@ -1,0 +1,165 @@
+#include "stage/report_stage.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dem/input_error.hpp"
+#include "io/config.hpp"
+#include "io/program.hpp"
+#include "io/stage_run.hpp"
+#include "io/state_file.hpp"
+#include "io/text_file.hpp"
+#include "report/gnuplot.hpp"
+#include "report/published.hpp"
+#include "report/report_artifact.hpp"
+#include "report/report_page.hpp"
+#include "report/report_tables.hpp"
+#include "report/study_figures.hpp"
+#include "report/study_inputs.hpp"
+
+namespace triax::stage {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kProgram = "triax-report";
+
+struct ReportPaths {
+  fs::path folder;    // the report's folder
+  fs::path artifact;  // report.h5 (inside the folder, or beside it)
+  bool artifact_inside = false;
+};
+
+ReportPaths report_paths(const std::string& out) {
+  if (out.empty()) throw InputError("--out: give the report's folder (or NAME.h5: NAME/ is written beside it)");
+  const fs::path path(out);
+  if (path.extension() == ".h5") {
+    io::check_output_path(out, "the report's numbers (HDF5)");
+    return {fs::path(io::sibling_path(out, "")), path, false};
+  }
+  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (!fs::is_directory(parent)) throw InputError("--out " + out + ": the folder " + parent.string() + " does not exist");
+  if (fs::exists(path) && !fs::is_directory(path))
+    throw InputError("--out " + out + ": exists and is not a folder");
+  return {path, path / "report.h5", true};
+}
+
+// Replace `target` (a folder, maybe absent) by `ready` in two renames, so
+// that a reader sees the old report or the new one, never a mixture.
+void move_into_place(const fs::path& ready, const fs::path& target) {
+  const fs::path old = target.string() + ".old-" + std::to_string(::getpid());
+  const bool had_one = fs::exists(target);
+  if (had_one) fs::rename(target, old);
+  fs::rename(ready, target);
+  if (had_one) fs::remove_all(old);
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The summary paragraphs: what was read and how this run differs in scale.
+std::vector<std::string> summary(const report::StudyInputs& study, const report::FigurePlan& plan) {
+  std::vector<std::string> s;
+  s.push_back("This report sets a triax run beside the study (../shared/paper, with PHYSICS.md's corrections): " +
+              std::to_string(study.files.size()) + " artifacts read (" + std::to_string(study.packs.size()) +
+              " packs, " + std::to_string(study.consolidations.size()) + " consolidations, " +
+              std::to_string(study.shears.size()) + " shear tests, " + std::to_string(study.micros.size()) +
+              " micro-analyses, " + (study.fit ? "1 fit" : "no fit") + "), " + std::to_string(plan.figures.size()) +
+              " figures drawn.");
+  long largest = 0;
+  for (const report::ConsolidationRun& c : study.consolidations) largest = std::max(largest, c.coarse + c.fine);
+  if (largest > 0 && largest < 10000)
+    s.push_back("The specimens here hold at most " + std::to_string(largest) +
+                " particles, against 14,169 to 41,489 in the study (Table 3): numbers from such small cells "
+                "scatter, and the comparison is of trends and orders of magnitude, not of digits.");
+  s.push_back("Numbers of this run are followed by [k]: --in[k] in the inputs table, with its hash and the "
+              "version of the program that wrote it. The paper's numbers come from " +
+              report::published().origin + ".");
+  return s;
+}
+
+}  // namespace
+
+int run_report_stage(const StageOptions& options) {
+  (void)io::use_threads(options.threads);  // serial; validated like every stage's
+  io::Config config = io::load_config(options.config_path, options.sets);
+  report::FigureSettings settings;
+  settings.curve_pressures_kpa = config.get_double_list("report.curve_pressures_kpa", settings.curve_pressures_kpa,
+                                                        io::Range{0, 1e9, false, true}, false);
+  settings.subnetwork_fines =
+      config.get_double_list("report.subnetwork_fines", settings.subnetwork_fines, io::Range{0, 1, true, false}, false);
+  settings.coordination_pressure_kpa = config.get_double("report.coordination_pressure_kpa",
+                                                         settings.coordination_pressure_kpa, io::Range{0, 1e9, false, true});
+  const double tolerance =
+      config.get_double("report.fines_content_tolerance", 0.01, io::Range{0.0, 0.5, true, false});
+  const bool draw = config.get_bool("report.figures", true);
+  config.require_all_used(other_sections({"report"}, /*reads_engine=*/false));
+  if (settings.curve_pressures_kpa.empty()) throw InputError("report.curve_pressures_kpa: give at least one pressure");
+  if (settings.subnetwork_fines.empty()) throw InputError("report.subnetwork_fines: give at least one fines content");
+  if (options.inputs.empty()) throw InputError("--in: triax-report needs the study's artifacts");
+  const ReportPaths paths = report_paths(options.out);
+  const std::string gnuplot = draw ? report::find_gnuplot() : std::string();  // fail before any work
+
+  const report::Published& published = report::published();
+  const report::StudyInputs study = report::read_study_inputs(options.inputs, tolerance);
+  report::FigurePlan plan = report::study_figures(study, published, settings);
+  const report::ReportTables tables = report::report_tables(study, published, tolerance);
+
+  const fs::path temp = paths.folder.string() + ".tmp-" + std::to_string(::getpid());
+  fs::remove_all(temp);
+  fs::create_directories(temp / "figures");
+  try {
+    if (draw) {
+      for (std::size_t i = 0; i < plan.figures.size(); ++i) {
+        const report::Figure& f = plan.figures[i];
+        if (!options.quiet)
+          std::fprintf(stderr, "%s: [%zu/%zu] %s (%zu series)\n", kProgram, i + 1, plan.figures.size(), f.name.c_str(),
+                       f.series.size());
+        report::draw(f, temp / "figures", gnuplot);
+        const std::size_t drawn = report::svg_series_count(read_file(temp / "figures" / (f.name + ".svg")));
+        if (drawn != f.series.size())
+          throw std::runtime_error(f.name + ".svg shows " + std::to_string(drawn) + " series of " +
+                                   std::to_string(f.series.size()));
+      }
+    } else {
+      plan.not_drawn.push_back("every figure: report.figures is false");
+    }
+    report::ReportPage page;
+    page.title = "triax report";
+    page.summary = summary(study, plan);
+    page.tables = tables.tables;
+    if (draw) page.figures = plan.figures;
+    page.not_drawn = plan.not_drawn;
+    io::write_text_atomically((temp / "report.md").string(), report::page_markdown(page));
+    io::write_text_atomically((temp / "report.html").string(), report::page_html(page));
+
+    io::ArtifactWriter writer((paths.artifact_inside ? temp / "report.h5" : paths.artifact).string(),
+                              io::make_provenance(kProgram, config, options.inputs));
+    report::write_report_artifact(writer, study, tables, page.figures, published);
+    if (paths.artifact_inside) {
+      writer.commit();
+      move_into_place(temp, paths.folder);
+    } else {
+      // The folder first: a reader (the runner) that finds NAME.h5 finds NAME/ beside it.
+      move_into_place(temp, paths.folder);
+      writer.commit();
+    }
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(temp, ignored);
+    throw;
+  }
+  std::printf("%s: wrote %s (%zu figures, %zu tables) and %s\n", kProgram, (paths.folder / "report.html").c_str(),
+              plan.figures.size() * (draw ? 1 : 0), tables.tables.size(), paths.artifact.c_str());
+  for (const std::string& n : plan.not_drawn) std::printf("  not drawn: %s\n", n.c_str());
+  return 0;
+}
+
+}  // namespace triax::stage

@@ -1,0 +1,74 @@
+// The comparison tables and the page: the right numbers beside the right
+// published ones, each cited by its input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "report/report_page.hpp"
+#include "report/report_tables.hpp"
+#include "synthetic_study.hpp"
+
+namespace triax::report {
+namespace {
+
+const TextTable& table(const ReportTables& t, const std::string& title) {
+  for (const TextTable& x : t.tables)
+    if (x.title == title) return x;
+  throw std::runtime_error("no table " + title);
+}
+
+TEST(ReportTables, RunValuesBesideThePapersWithTheirInputs) {
+  const StudyInputs study = testing::synthetic_study({0.0, 0.2}, {10, 20, 200});
+  const ReportTables t = report_tables(study, published(), 0.01);
+  // Table 3's e0: f_c = 20 % consolidation (input 1), its 10 kPa row.
+  bool e0 = false, quote = false, missing = false;
+  for (const ComparedValue& c : t.compared) {
+    if (c.quantity == "initial_void_ratio" && c.fines_content == 0.2) {
+      EXPECT_DOUBLE_EQ(c.run, 0.7 - 0.1 - 0.01);
+      EXPECT_EQ(c.input, 1);
+      EXPECT_DOUBLE_EQ(c.published, 0.392);
+      e0 = true;
+    }
+    if (c.quantity == "peak_stress_ratio" && c.fines_content == 0.2 && c.confining_pressure_kpa == 20) {
+      EXPECT_DOUBLE_EQ(c.run, testing::synthetic_peak(0.2, 20));
+      EXPECT_EQ(c.input, 2 + 3 + 1);  // 2 consolidations, 3 tests at f_c 0, then 20 kPa
+      quote = true;
+    }
+    if (c.quantity == "peak_stress_ratio" && c.fines_content == 0.25) {
+      EXPECT_TRUE(std::isnan(c.run));  // no f_c = 25 % test here
+      EXPECT_EQ(c.input, -1);
+      missing = true;
+    }
+  }
+  EXPECT_TRUE(e0 && quote && missing);
+  const TextTable& peaks = table(t, "Peak stress ratios of this run");
+  ASSERT_EQ(peaks.rows.size(), 2u);
+  EXPECT_EQ(peaks.columns, (std::vector<std::string>{"f_c", "10 kPa", "20 kPa", "200 kPa"}));
+  EXPECT_EQ(peaks.rows[1][2], cited(testing::synthetic_peak(0.2, 20), 6));
+  EXPECT_EQ(cited(0.57312, 4), "0.5731 [4]");
+  EXPECT_EQ(cited(std::nan(""), 4), "—");
+  const TextTable& inputs = table(t, "Inputs (provenance)");
+  EXPECT_EQ(inputs.rows.size(), study.files.size());
+  EXPECT_EQ(inputs.rows[0][3], "00c0");
+}
+
+TEST(ReportPage, MarkdownAndHtmlCarryTablesAndFigures) {
+  ReportPage page;
+  page.title = "t";
+  page.tables.push_back({"T <1>", {"a|b", "c"}, {{"1", "x & y"}}, "note"});
+  Figure f;
+  f.name = "fig05_void_ratio";
+  f.title = "Fig. 5";
+  page.figures.push_back(f);
+  page.not_drawn.push_back("Fig. 6: needs micro");
+  const std::string md = page_markdown(page), html = page_html(page);
+  EXPECT_NE(md.find("| a\\|b | c |"), std::string::npos) << md;
+  EXPECT_NE(md.find("![Fig. 5](figures/fig05_void_ratio.svg)"), std::string::npos);
+  EXPECT_NE(md.find("- Fig. 6: needs micro"), std::string::npos);
+  EXPECT_NE(html.find("<h2>T &lt;1&gt;</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<td>x &amp; y</td>"), std::string::npos);
+  EXPECT_NE(html.find("<img src=\"figures/fig05_void_ratio.svg\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace triax::report
