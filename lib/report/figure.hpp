@@ -29,6 +29,9 @@ struct Series {
   // x.size() / grid_rows points each (row-major), drawn as a mesh.
   std::size_t grid_rows = 0;
   std::size_t panel = 0;  // index into Figure::panels
+  // Series with the same key share a colour (a fit and the points it fits);
+  // empty: the title is the key, so a title keeps its colour across panels.
+  std::string colour_key;
 };
 
 struct Panel {

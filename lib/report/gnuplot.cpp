@@ -294,19 +294,20 @@ std::string style(Series::Style style) {
   return "with lines";
 }
 
-// Colour by legend title across the figure, in order of first appearance,
-// so that a title in two panels has one colour; an untitled series has its
-// own.
+// Colour by colour key (else legend title) across the figure, in order of
+// first appearance, so that a title in two panels, or a fit and its points,
+// have one colour; a series with neither has its own.
 std::vector<std::size_t> colours(const Figure& figure) {
-  std::map<std::string, std::size_t> by_title;
+  std::map<std::string, std::size_t> by_key;
   std::vector<std::size_t> colour;
   std::size_t next = 0;
   for (const Series& series : figure.series) {
-    if (series.title.empty()) {
+    const std::string& key = series.colour_key.empty() ? series.title : series.colour_key;
+    if (key.empty()) {
       colour.push_back(next++);
       continue;
     }
-    const auto [it, added] = by_title.emplace(series.title, next);
+    const auto [it, added] = by_key.emplace(key, next);
     if (added) ++next;
     colour.push_back(it->second);
   }

@@ -205,6 +205,17 @@ Figure stress_ratio_curves(const StudyInputs& study, double pressure) {
   return f;
 }
 
+// The legend label of the sheared fines content nearest f (a fit group's
+// mean f_c is near its tests' own).
+std::string nearest_label(const StudyInputs& study, double f) {
+  const std::vector<double> fines = sheared_fines(study);
+  if (fines.empty()) return fines_label(f);
+  double best = fines.front();
+  for (double x : fines)
+    if (std::abs(x - f) < std::abs(best - f)) best = x;
+  return fines_label(best);
+}
+
 // Fig. 12: peaks against pressure per f_c, with the Eq. 9 fits.
 Figure peak_figure(const StudyInputs& study) {
   Figure f = figure("fig12_peak_stress_ratio", "Fig. 12: peak stress ratio against confining pressure",
@@ -224,6 +235,7 @@ Figure peak_figure(const StudyInputs& study) {
     const double lo = pressures.front() / kPa, hi = pressures.back() / kPa;
     for (const Eq9Group& g : study.fit->eq9) {
       Series s = series("Eq. 9 fit, " + fines_label(g.fines_content), Series::Style::lines, {}, {});
+      s.colour_key = nearest_label(study, g.fines_content);  // the colour of its points
       const double q[3] = {g.A1.value, g.p1_kpa.value, g.eta0.value};
       for (int i = 0; i <= 60; ++i) {
         const double sigma = hi > lo ? lo * std::pow(hi / lo, i / 60.0) : lo;

@@ -241,6 +241,11 @@ TEST(GnuplotScript, ATitleKeepsItsColourAcrossPanels) {
   EXPECT_EQ(panel0.size(), 3u);  // distinct within the panel
   ASSERT_FALSE(colours_of(script, "peak ± 1 sd").empty());
   EXPECT_NE(colours_of(script, "peak ± 1 sd")[0], shared[0]);
+  // A colour key ties a differently titled series to that colour.
+  Figure keyed = two_panel_figure();
+  for (Series& s : keyed.series)
+    if (s.title == "peak ± 1 sd") s.colour_key = "f_c = 0.10";
+  EXPECT_EQ(colours_of(gnuplot_script(keyed), "peak ± 1 sd")[0], shared[0]);
 }
 
 TEST(GnuplotScript, ASurfaceIsAGridOfRowsWithItsHolesKept) {

@@ -79,6 +79,7 @@ TEST(StudyFigures, FitFiguresFollowTheFit) {
   EXPECT_DOUBLE_EQ(fig12.series[3].x.front(), 20);
   EXPECT_DOUBLE_EQ(fig12.series[3].x.back(), 1000);
   EXPECT_NEAR(fig12.series[3].y.front(), -0.3 * std::exp(-20.0 / 200) + 1.3, 1e-12);
+  EXPECT_EQ(fig12.series[3].colour_key, "f_c = 10%");  // the colour of its points
   const Figure& fig17 = find(plan, "fig17_eq9_parameters");
   EXPECT_EQ(fig17.series.size(), 6u);  // fits, published and this run's Eq. 10 lines, in 2 panels
   EXPECT_EQ(fig17.series[0].y_error, (std::vector<double>{10, 10}));
