@@ -86,3 +86,12 @@ target_link_libraries(triax-fake-stage PRIVATE triax_io)
 add_dependencies(pipeline_test triax-fake-stage triax)
 target_compile_definitions(pipeline_test PRIVATE TRIAX_FAKE_STAGE="$<TARGET_FILE:triax-fake-stage>"
                                                  TRIAX_RUNNER="$<TARGET_FILE:triax>")
+
+# The XDMF checker (io/xdmf_check.hpp) for every test that writes XDMF:
+# parses the XML and checks each DataItem against its HDF5 dataset.
+add_library(triax_xdmf_check STATIC io/xdmf_check.cpp)
+target_include_directories(triax_xdmf_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(triax_xdmf_check PUBLIC triax_io)
+target_sources(io_test PRIVATE io/xdmf_check_test.cpp)
+target_link_libraries(io_test PRIVATE triax_xdmf_check)
+target_link_libraries(stage_test PRIVATE triax_xdmf_check)

@@ -9,6 +9,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dem/input_error.hpp"
@@ -21,6 +22,7 @@
 #include "io/run_loop.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
+#include "io/state_xdmf.hpp"
 #include "io/stop_signal.hpp"
 #include "protocols/consolidate_protocol.hpp"
 
@@ -146,14 +148,20 @@ int run_consolidate_stage(const StageOptions& options) {
   const protocols::Table& table = protocol->table();
   io::ArtifactWriter writer(options.out, provenance);
   writer.write_table("/consolidation", table.columns, table.rows, table.units);
+  std::vector<io::XdmfGrid> grids;
   for (const double pressure : settings.pressures) {
     const std::string name = protocols::consolidated_state_name(pressure);
-    writer.write_state("/states/" + name, protocol->states().at(name), "consolidate", pressure);
+    const dem::SystemState& state = protocol->states().at(name);
+    writer.write_state("/states/" + name, state, "consolidate", pressure);
+    for (io::XdmfGrid& g : io::state_xdmf_grids(name, "/states/" + name, state)) grids.push_back(std::move(g));
   }
   writer.set_attribute("/", "fines_content", dem::fraction_census(system.particles()).fines_content);
   writer.set_attribute("/", "friction", settings.friction);
   writer.set_attribute("/", "timestep", system.timestep());
   writer.set_attribute("/", "density_scale", system.numerics().density_scale);
+  // The ParaView view once the artifact is complete, before it is moved into
+  // place (as triax-micro does): a reader that finds OUT finds OUT.xdmf.
+  io::write_xdmf_beside(options.out, grids);
   writer.commit();
   io::remove_checkpoint(checkpoint_path);
 

@@ -19,8 +19,11 @@
 //                           parameters, inputs), fines_content (V_fines /
 //                           V_total of the input), friction (restored),
 //                           timestep (s), density_scale (1)
-// Beside it: OUT.run.yaml (run facts, never hashed) and, while a run is
-// interrupted, OUT.checkpoint.h5.
+// Beside it: OUT.run.yaml (run facts, never hashed), OUT.xdmf (every state
+// for ParaView, io/state_xdmf.hpp: grids "<p>", the particles with radius,
+// fraction and velocity, and "<p> contacts", the stored contacts as line
+// segments with shear_force; normal forces are in triax-micro's XDMF;
+// never hashed) and, while a run is interrupted, OUT.checkpoint.h5.
 //
 // The material's stiffnesses and density must be those the input state was
 // made with (a changed stiffness would turn the packed overlaps into other

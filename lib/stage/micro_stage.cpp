@@ -4,11 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "analysis/contact_forces.hpp"
 #include "analysis/state_analysis.hpp"
 #include "dem/input_error.hpp"
 #include "io/program.hpp"
@@ -169,13 +170,36 @@ void write_analysis(io::ArtifactWriter& w, const std::string& g, const SourceSta
   w.set_attribute(g, "source_group", s.group);
 }
 
-io::XdmfGrid xdmf_grid(const std::string& name, const std::string& group, std::uint64_t n) {
-  using T = io::XdmfAttribute::Type;
-  return {name, group, n,
-          {{"radius", "particles/radius", T::float64, 1},
-           {"fraction", "particles/fraction", T::uint8, 1},
-           {"coordination", "particles/coordination", T::int32, 1},
-           {"rattler", "particles/rattler", T::uint8, 1}}};
+// The force chains of one state (micro_stage.hpp: contacts/*).
+void write_contact_forces(io::ArtifactWriter& w, const std::string& g, const analysis::ContactForces& c) {
+  const std::uint64_t m = c.size();
+  w.write_int32s(g + "/contacts/pairs", {m, 2}, c.pairs, "1");
+  w.write_doubles(g + "/contacts/normal_force", {m}, c.normal_force, "N");
+  w.write_doubles(g + "/contacts/force", {m, 3}, c.force, "N");
+  w.write_uint8s(g + "/contacts/kind", {m}, c.kind, "1");
+  // The codes' names, so that h5py users need not look them up.
+  w.set_attribute(g + "/contacts/kind", "kinds", std::vector<std::string>{"cc", "cf", "ff"});
+}
+
+// A state's particles (point cloud) and its force chains (line segments).
+std::vector<io::XdmfGrid> xdmf_grids(const std::string& name, const std::string& group, std::uint64_t n,
+                                     std::uint64_t contacts) {
+  using N = io::XdmfNumber;
+  return {{name,
+           group,
+           n,
+           std::nullopt,
+           {{"radius", "particles/radius", N::float64, 1},
+            {"fraction", "particles/fraction", N::uint8, 1},
+            {"coordination", "particles/coordination", N::int32, 1},
+            {"rattler", "particles/rattler", N::uint8, 1}}},
+          {name + " force chains",
+           group,
+           n,
+           io::XdmfSegments{"contacts/pairs", N::int32, contacts},
+           {{"normal_force", "contacts/normal_force", N::float64, 1},
+            {"force", "contacts/force", N::float64, 3},
+            {"kind", "contacts/kind", N::uint8, 1}}}};
 }
 
 }  // namespace
@@ -218,6 +242,8 @@ int run_micro_stage(const StageOptions& options) {
       const std::string group = "/states/" + name;
       const std::vector<double> row = summary_row(s, a);
       write_analysis(writer, group, s, system, a, columns, row);
+      const analysis::ContactForces forces = analysis::contact_forces(system);
+      write_contact_forces(writer, group, forces);
       rows.push_back(row);
       groups.push_back(group);
 
@@ -234,7 +260,8 @@ int run_micro_stage(const StageOptions& options) {
                                   std::to_string(c + f), share(c, a.census.coarse), share(f, a.census.fine),
                                   share(c + f, all)});
       }
-      grids.push_back(xdmf_grid(name, group, system.particles().size()));
+      for (io::XdmfGrid& g : xdmf_grids(name, group, system.particles().size(), forces.size()))
+        grids.push_back(std::move(g));
 
       ++done;
       if (!options.quiet) {
@@ -254,8 +281,7 @@ int run_micro_stage(const StageOptions& options) {
   // The tables first: a reader that finds OUT finds everything beside it.
   io::write_text_atomically(io::sibling_path(options.out, ".summary.csv"), summary_csv.text());
   io::write_text_atomically(io::sibling_path(options.out, ".coordination.csv"), coordination_csv.text());
-  io::write_text_atomically(io::sibling_path(options.out, ".xdmf"),
-                            io::xdmf_point_clouds(std::filesystem::path(options.out).filename().string(), grids));
+  io::write_xdmf_beside(options.out, grids);
   writer.commit();
 
   std::printf("%s: wrote %s: %zu states of %zu inputs\n", kProgram, options.out.c_str(), done, options.inputs.size());

@@ -34,6 +34,16 @@
 //                           stress_ratio (axial-deviator q^k / p),
 //                           stress_ratio_von_mises (sqrt(3/2 s:s) / p),
 //                           contacts; p is the whole specimen's (contacts)
+//     contacts/pairs int32 [M,2]        the touching ball-ball contacts
+//                           (positive overlap, dem/contact_visitors.hpp's
+//                           for_each_touching_pair, in its order):
+//                           particle indices i < j
+//     contacts/normal_force float64 [M] N  kn delta, compression positive
+//     contacts/force float64 [M,3] N    the total contact force on j
+//                           (kn delta n + the stored shear force, n the unit
+//                           branch from i to j: dem::contact_force)
+//     contacts/kind uint8 [M]           0 CC, 1 CF, 2 FF (string array
+//                           attribute kinds = cc, cf, ff)
 //     attributes: the columns of /summary below, and source_group
 //   /summary                table, one row per analysed state, in the
 //                           order of the groups (string attribute "groups"
@@ -55,8 +65,13 @@
 // Beside it (OUT with ".h5" replaced): OUT.summary.csv (/summary with a
 // first column `group`), OUT.coordination.csv (group, coordination,
 // coarse, fine, all, share_coarse, share_fine, share_all: the study's
-// Fig. 6), OUT.xdmf (every analysed state as a point cloud for ParaView:
-// apply a Glyph filter scaled by radius).
+// Fig. 6), OUT.xdmf for ParaView (io/xdmf.hpp), per analysed state two
+// grids on the particle centres: "<k>/<name>", a point cloud with radius,
+// fraction, coordination and rattler (apply a Glyph filter scaled by
+// radius), and "<k>/<name> force chains", the contacts as line segments
+// with normal_force, force (vector) and kind per segment (apply a Tube
+// filter scaled by normal_force, or colour the lines by it); a state
+// without contacts has no force-chain grid.
 //
 // Exit status: 0 done; 2 bad input (unknown key, a value out of range, a
 // file that holds no state); 1 anything else. A failed run never touches

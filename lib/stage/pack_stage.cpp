@@ -21,6 +21,7 @@
 #include "io/sphere_csv.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
+#include "io/state_xdmf.hpp"
 #include "io/stop_signal.hpp"
 #include "protocols/pack_protocol.hpp"
 #include "protocols/specimen.hpp"
@@ -181,8 +182,9 @@ int run_pack_stage(const StageOptions& options) {
   }
 
   const dem::System& system = protocol->system();
+  const dem::SystemState packed = system.state();
   io::ArtifactWriter writer(options.out, provenance);
-  writer.write_state("/", system.state(), "pack", s.pressure);
+  writer.write_state("/", packed, "pack", s.pressure);
   writer.set_attribute("/", "void_ratio", r.void_ratio);
   writer.set_attribute("/", "fines_content", r.fines_content);
   if (input.spec) writer.set_attribute("/", "fines_content_target", input.spec->fines_content);
@@ -197,6 +199,9 @@ int run_pack_stage(const StageOptions& options) {
   writer.set_attribute("/", "timestep", system.timestep());
   writer.set_attribute("/", "density_scale", system.numerics().density_scale);
   writer.set_attribute("/", "specimen_source", input.import_csv ? "import" : "random");
+  // The ParaView view once the artifact is complete, before it is moved into
+  // place (as triax-micro does): a reader that finds OUT finds OUT.xdmf.
+  io::write_xdmf_beside(options.out, io::state_xdmf_grids("root", "/", packed));
   writer.commit();
   io::remove_checkpoint(checkpoint_path);
 

@@ -23,7 +23,12 @@
 //   worst wall's |s_w / target - 1|), mean_coordination (1, walls
 //   included), pack_steps (int64), timestep (s), density_scale (1),
 //   specimen_source ("random" or "import").
-// Beside it: OUT.run.yaml (run facts, not hashed).
+// Beside it: OUT.run.yaml (run facts, not hashed) and OUT.xdmf, the state
+// for ParaView (io/state_xdmf.hpp: grid "root", the particles with radius,
+// fraction and velocity; grid "root contacts", /contacts/pairs as line
+// segments with shear_force; normal forces are in triax-micro's XDMF, a
+// state stores overlaps, not forces). Not hashed: the bytes of OUT do not
+// depend on it.
 #include "stage/stage_options.hpp"
 
 namespace triax::stage {

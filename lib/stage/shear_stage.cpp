@@ -10,6 +10,9 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "dem/input_error.hpp"
 #include "dem/measurements.hpp"
@@ -20,6 +23,7 @@
 #include "io/run_loop.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
+#include "io/state_xdmf.hpp"
 #include "io/stop_signal.hpp"
 #include "protocols/shear_protocol.hpp"
 
@@ -244,11 +248,16 @@ int run_shear_stage(const StageOptions& options) {
   writer.set_attribute("/", "inertial_number_density", shear->inertial_number_density());
   writer.set_attribute("/", "max_inertial_number", shear->max_inertial_number());
   writer.set_attribute("/", "servo_gain", settings.servo_gain);
+  std::vector<io::XdmfGrid> grids;
   for (const auto& [name, state] : shear->states()) {
     const std::string group = "/states/" + name;
     writer.write_state(group, state, "shear", settings.confining_pressure);
     writer.set_attribute(group, "axial_strain", shear->state_axial_strains().at(name));
+    for (io::XdmfGrid& g : io::state_xdmf_grids(name, group, state)) grids.push_back(std::move(g));
   }
+  // The ParaView view once the artifact is complete, before it is moved into
+  // place (as triax-micro does): a reader that finds OUT finds OUT.xdmf.
+  io::write_xdmf_beside(options.out, grids);
   writer.commit();
   io::remove_checkpoint(checkpoint_path);
 

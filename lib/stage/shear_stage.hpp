@@ -28,8 +28,12 @@
 //     inertial_number_diameter (m) and inertial_number_density (kg/m^3: the
 //     scaled density used for stepping) of Eq. 4, max_inertial_number,
 //     servo_gain
-// Beside it: OUT.run.yaml (run facts, not hashed) and, while a run is
-// interrupted, OUT.checkpoint.h5 (io/stage_run.hpp).
+// Beside it: OUT.run.yaml (run facts, not hashed), OUT.xdmf (every state
+// for ParaView, io/state_xdmf.hpp: grids "axial_strain_<e>" and "peak", the
+// particles with radius, fraction and velocity, and "<name> contacts", the
+// stored contacts as line segments with shear_force; normal forces are in
+// triax-micro's XDMF; not hashed) and, while a run is interrupted,
+// OUT.checkpoint.h5 (io/stage_run.hpp).
 //
 // Exit status: 0 done; 2 bad input (unknown key, a value out of range, no
 // state at the confining pressure -- the message lists those there are --,

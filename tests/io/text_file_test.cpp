@@ -51,8 +51,9 @@ TEST(TextFile, CsvTableChecksRowsAndFormatsNumbers) {
 }
 
 TEST(Xdmf, PointCloudsReferTheirDatasetsWithTypesAndShapes) {
-  const std::string x = xdmf_point_clouds(
-      "micro.h5", {{"0/peak", "/states/0/peak", 12, {{"coordination", "particles/coordination", XdmfAttribute::Type::int32, 1}}}});
+  const std::string x = xdmf_collection(
+      "micro.h5",
+      {{"0/peak", "/states/0/peak", 12, std::nullopt, {{"coordination", "particles/coordination", XdmfNumber::int32, 1}}}});
   EXPECT_NE(x.find("<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"12\"/>"), std::string::npos) << x;
   EXPECT_NE(x.find("Dimensions=\"12 3\" Format=\"HDF\" NumberType=\"Float\" Precision=\"8\">micro.h5:/states/0/peak/particles/position<"),
             std::string::npos) << x;

@@ -20,6 +20,8 @@
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/stop_signal.hpp"
+#include "io/text_file.hpp"
+#include "io/xdmf_check.hpp"
 #include "protocols/isotropic_compression.hpp"
 #include "protocols/specimen.hpp"
 
@@ -213,6 +215,24 @@ TEST(ConsolidateStage, VoidRatioFallsWithPressureAndEveryStateHoldsItsPressure) 
   // The specimen's own fines content, exact for its integer counts.
   EXPECT_NEAR(root_double_attribute(out, "fines_content"), packed_input().fines_content, 1e-12);
   EXPECT_EQ(root_double_attribute(out, "friction"), 0.5);
+}
+
+// Beside the artifact, its ParaView view: every state's particles and
+// contacts, every reference resolving to a dataset of the declared shape
+// and type.
+TEST(ConsolidateStage, WritesAnXdmfViewOfEveryStateBesideIt) {
+  const std::string& out = reference_run();
+  const fs::path xdmf = io::sibling_path(out, ".xdmf");
+  ASSERT_TRUE(fs::exists(xdmf));
+  const std::string text = bytes_of(xdmf.string());
+  for (const double kpa : kPressuresKpa) {
+    const std::string name = std::to_string(std::llround(kpa * 1e3));
+    EXPECT_NE(text.find("<Grid Name=\"" + name + "\""), std::string::npos) << name;
+    EXPECT_NE(text.find("<Grid Name=\"" + name + " contacts\""), std::string::npos) << name;  // a packed state touches
+    EXPECT_NE(text.find(":/states/" + name + "/contacts/pairs"), std::string::npos) << name;
+  }
+  const std::vector<std::string> problems = io::testing::xdmf_problems(xdmf);
+  EXPECT_TRUE(problems.empty()) << io::testing::xdmf_problem_text(problems);
 }
 
 TEST(ConsolidateStage, ResumedRunEqualsUninterruptedByteForByte) {

@@ -18,6 +18,7 @@
 #include "io/hdf5.hpp"
 #include "io/program.hpp"
 #include "io/state_file.hpp"
+#include "io/xdmf_check.hpp"
 #include "stage/micro_stage.hpp"
 
 namespace triax {
@@ -189,6 +190,85 @@ TEST(MicroStage, PressedBlockGivesItsKnownFabricAndStress) {
   const std::string xdmf = text_of(dir / "micro.xdmf");
   EXPECT_NE(xdmf.find("micro.h5:/states/1/peak/particles/coordination"), std::string::npos);
   EXPECT_NE(xdmf.find("NumberOfElements=\"65\""), std::string::npos);
+  // Per state a point cloud and its force chains (144 segments), every
+  // reference resolving to a dataset of the declared shape and type.
+  for (const std::string& g : groups) {
+    const std::string name = g.substr(std::string("/states/").size());
+    EXPECT_NE(xdmf.find("<Grid Name=\"" + name + " force chains\""), std::string::npos) << name;
+  }
+  EXPECT_NE(xdmf.find(R"(TopologyType="Polyline" NumberOfElements="144" NodesPerElement="2")"), std::string::npos);
+  EXPECT_NE(xdmf.find("micro.h5:/states/1/peak/contacts/normal_force"), std::string::npos);
+  const std::vector<std::string> problems = io::testing::xdmf_problems(dir / "micro.xdmf");
+  EXPECT_TRUE(problems.empty()) << io::testing::xdmf_problem_text(problems);
+}
+
+// The force chains of the pressed block: every lattice bond once (3 axes x
+// 16 rows x 3 bonds), each pressed by the same f = k_s delta (the series
+// stiffness of two equal spheres at the block's overlap), the force on j
+// along +axis since j is i's neighbour up the axis; the planted fine
+// touches nothing, so every contact is coarse-coarse.
+TEST(MicroStage, ForceChainsAreTheTouchingPairsWithTheirForces) {
+  const fs::path dir = fresh_dir();
+  const Inputs in = write_inputs(dir);
+  const std::string out = (dir / "micro.h5").string();
+  ASSERT_EQ(run_stage(options_for({in.consolidation}, out)), 0);
+  const dem::Material m;
+  const double k = m.stiffness_per_radius * kR;
+  const double f = dem::series_stiffness(k, k) * 1e-3 * kR;
+  const std::string g = "/states/0/10000/contacts";
+  const auto pairs = dataset<std::int32_t>(out, g + "/pairs", H5T_NATIVE_INT32);
+  const auto normal = dataset<double>(out, g + "/normal_force", H5T_NATIVE_DOUBLE);
+  const auto force = dataset<double>(out, g + "/force", H5T_NATIVE_DOUBLE);
+  const auto kind = dataset<std::uint8_t>(out, g + "/kind", H5T_NATIVE_UINT8);
+  const std::size_t contacts = 3 * 16 * 3;
+  ASSERT_EQ(pairs.size(), 2 * contacts);
+  ASSERT_EQ(normal.size(), contacts);
+  ASSERT_EQ(force.size(), 3 * contacts);
+  ASSERT_EQ(kind.size(), contacts);
+  std::vector<int> bonds(64, 0);
+  for (std::size_t c = 0; c < contacts; ++c) {
+    const std::int32_t i = pairs[2 * c], j = pairs[2 * c + 1];
+    ASSERT_LT(i, j);
+    ASSERT_LT(j, 64);  // never the fine (index 64)
+    ++bonds[static_cast<std::size_t>(i)];
+    ++bonds[static_cast<std::size_t>(j)];
+    // Neighbours up x, y or z differ by 1, 4 or 16 in the lattice's order.
+    const int axis = j - i == 1 ? 0 : j - i == 4 ? 1 : 2;
+    EXPECT_TRUE(j - i == 1 || j - i == 4 || j - i == 16) << i << " " << j;
+    EXPECT_NEAR(normal[c], f, 1e-9 * f);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(force[3 * c + static_cast<std::size_t>(a)], a == axis ? f : 0.0, 1e-9 * f) << c;
+    EXPECT_EQ(kind[c], 0);
+  }
+  for (std::size_t p = 0; p < 64; ++p) EXPECT_EQ(bonds[p], 6 - (p % 4 == 0) - (p % 4 == 3) - (p / 4 % 4 == 0) -
+                                                             (p / 4 % 4 == 3) - (p / 16 == 0) - (p / 16 == 3))
+                                          << p;
+}
+
+// A state whose spheres touch nothing: empty contact datasets, and an XDMF
+// without the force-chain grid (xdmf.hpp: zero-sized items are left out)
+// that is still valid.
+TEST(MicroStage, AStateWithoutContactsHasNoForceChainGrid) {
+  const fs::path dir = fresh_dir();
+  dem::SystemState s;
+  s.particles.add(Vec3::Constant(2 * kR), kR, dem::Fraction::coarse);
+  s.particles.add(Vec3::Constant(5 * kR), kR, dem::Fraction::coarse);
+  s.walls = dem::make_box_walls(Vec3::Zero(), Vec3::Constant(8 * kR));
+  const std::string state = (dir / "apart.h5").string();
+  {
+    io::ArtifactWriter w(state, kProvenance);
+    w.write_state("/", s, "pack", 10e3);
+    w.commit();
+  }
+  const std::string out = (dir / "micro.h5").string();
+  ASSERT_EQ(run_stage(options_for({state}, out)), 0);
+  EXPECT_TRUE(dataset<std::int32_t>(out, "/states/0/root/contacts/pairs", H5T_NATIVE_INT32).empty());
+  EXPECT_TRUE(dataset<double>(out, "/states/0/root/contacts/normal_force", H5T_NATIVE_DOUBLE).empty());
+  const std::string xdmf = text_of(dir / "micro.xdmf");
+  EXPECT_EQ(xdmf.find("force chains"), std::string::npos) << xdmf;
+  EXPECT_NE(xdmf.find("<Grid Name=\"0/root\""), std::string::npos) << xdmf;
+  const std::vector<std::string> problems = io::testing::xdmf_problems(dir / "micro.xdmf");
+  EXPECT_TRUE(problems.empty()) << io::testing::xdmf_problem_text(problems);
 }
 
 TEST(MicroStage, IterativeRuleAndThresholdAreKeys) {
@@ -211,6 +291,10 @@ TEST(MicroStage, TwoRunsGiveTheSameBytes) {
   ASSERT_EQ(run_stage(options_for({in.consolidation, in.shear}, dir / "b.h5")), 0);
   EXPECT_EQ(text_of(dir / "a.h5"), text_of(dir / "b.h5"));
   EXPECT_EQ(text_of(dir / "a.summary.csv"), text_of(dir / "b.summary.csv"));
+  // The XDMF names its own artifact, so a.xdmf and b.xdmf differ only there.
+  std::string a = text_of(dir / "a.xdmf"), b = text_of(dir / "b.xdmf");
+  for (std::size_t at; (at = b.find("b.h5:")) != std::string::npos;) b.replace(at, 5, "a.h5:");
+  EXPECT_EQ(a, b);
 }
 
 TEST(MicroStage, BadInputIsRefusedByNameAndLeavesAnExistingOutputAlone) {

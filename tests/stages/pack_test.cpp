@@ -21,6 +21,8 @@
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/stop_signal.hpp"
+#include "io/text_file.hpp"
+#include "io/xdmf_check.hpp"
 
 namespace triax::stage {
 namespace {
@@ -131,6 +133,24 @@ TEST(PackStage, WritesThePackedStateWithItsSummary) {
   EXPECT_LT(root_double(out, "unbalanced_ratio"), 1e-3);
   for (int w = 0; w < dem::kWallCount; ++w) EXPECT_NEAR(state.walls.stress(w), 10e3, 0.005 * 10e3) << "wall " << w;
   EXPECT_NEAR(root_double(out, "mean_wall_stress"), 10e3, 0.005 * 10e3);
+}
+
+// Beside the artifact, its ParaView view (io/state_xdmf.hpp): the particles
+// and the stored contacts of "/", every reference resolving to a dataset of
+// the declared shape and type.
+TEST(PackStage, WritesAnXdmfViewOfTheStateBesideIt) {
+  const std::string& out = reference_run();
+  const fs::path xdmf = io::sibling_path(out, ".xdmf");
+  ASSERT_TRUE(fs::exists(xdmf));
+  const std::string text = bytes_of(xdmf.string());
+  EXPECT_NE(text.find("<Grid Name=\"root\""), std::string::npos) << text;
+  EXPECT_NE(text.find("pack.h5:/particles/velocity"), std::string::npos) << text;
+  if (!io::read_state(out).history_pairs.empty()) {
+    EXPECT_NE(text.find("<Grid Name=\"root contacts\""), std::string::npos) << text;
+    EXPECT_NE(text.find("pack.h5:/contacts/shear_force"), std::string::npos) << text;
+  }
+  const std::vector<std::string> problems = io::testing::xdmf_problems(xdmf);
+  EXPECT_TRUE(problems.empty()) << io::testing::xdmf_problem_text(problems);
 }
 
 // The achieved fines content equals the target within one fine particle:

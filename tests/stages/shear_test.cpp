@@ -18,6 +18,7 @@
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/stop_signal.hpp"
+#include "io/xdmf_check.hpp"
 #include "protocols/isotropic_compression.hpp"
 #include "protocols/shear_protocol.hpp"
 #include "protocols/specimen.hpp"
@@ -224,6 +225,17 @@ TEST(ShearStage, DenseSpecimenContractsThenDilatesWithAPeakInThePhysicalRange) {
   const dem::SystemState peak_state = io::read_state(out.string(), "/states/peak");
   const double h0 = dense_specimen().walls.length(2);
   EXPECT_NEAR((h0 - peak_state.walls.length(2)) / h0, root_attribute(out.string(), "peak_axial_strain"), 1e-12);
+
+  // Beside it, the ParaView view of every state: particles and contacts,
+  // every reference resolving to a dataset of the declared shape and type.
+  const std::string xdmf = bytes_of(dir / "shear.xdmf");
+  for (const char* name : {"axial_strain_0.01", "axial_strain_0.05", "axial_strain_0.1", "axial_strain_0.2", "peak"}) {
+    EXPECT_NE(xdmf.find(std::string("<Grid Name=\"") + name + "\""), std::string::npos) << name;
+    EXPECT_NE(xdmf.find(std::string("<Grid Name=\"") + name + " contacts\""), std::string::npos) << name;
+  }
+  EXPECT_NE(xdmf.find("shear.h5:/states/peak/contacts/shear_force"), std::string::npos);
+  const std::vector<std::string> problems = io::testing::xdmf_problems(dir / "shear.xdmf");
+  EXPECT_TRUE(problems.empty()) << io::testing::xdmf_problem_text(problems);
 }
 
 TEST(ShearStage, QuasiStaticShearHoldsTheLateralStressAndWallsMatchContacts) {
