@@ -52,6 +52,9 @@ set(TRIAX_TEST_LIBS triax_report)
 triax_test(report_test
   # report_test sources
   report/figure_test.cpp
+  report/published_test.cpp
+  report/report_tables_test.cpp
+  report/study_figures_test.cpp
 )
 
 set(TRIAX_TEST_LIBS triax_stage)
@@ -95,3 +98,22 @@ target_link_libraries(triax_xdmf_check PUBLIC triax_io)
 target_sources(io_test PRIVATE io/xdmf_check_test.cpp)
 target_link_libraries(io_test PRIVATE triax_xdmf_check)
 target_link_libraries(stage_test PRIVATE triax_xdmf_check)
+
+# The smoke pipeline end to end in a store under the build tree (README,
+# "The pipeline"), then against golden/; its lock file is written into the
+# checkout. The report tests read its artifacts. Label "smoke": minutes
+# under the sanitizers, so that pass leaves these to the Release pass.
+set(TRIAX_SMOKE_STORE ${CMAKE_BINARY_DIR}/smoke-store)
+add_test(NAME SmokePipeline.Run
+         COMMAND triax run ${CMAKE_SOURCE_DIR}/pipeline/smoke.yaml --store ${TRIAX_SMOKE_STORE} -j 2)
+add_test(NAME SmokePipeline.Check COMMAND triax check ${CMAKE_SOURCE_DIR}/pipeline/smoke.yaml --store ${TRIAX_SMOKE_STORE})
+set_tests_properties(SmokePipeline.Run PROPERTIES FIXTURES_SETUP smoke LABELS smoke
+                     ENVIRONMENT_MODIFICATION "OMP_NUM_THREADS=unset:")
+set_tests_properties(SmokePipeline.Check PROPERTIES FIXTURES_REQUIRED smoke LABELS smoke)
+add_executable(report_smoke_test report/report_smoke_test.cpp)
+target_link_libraries(report_smoke_test PRIVATE GTest::gtest_main triax_report triax_xdmf_check)
+add_dependencies(report_smoke_test triax triax-pack triax-consolidate triax-shear triax-micro triax-fit triax-report)
+target_compile_definitions(report_smoke_test PRIVATE TRIAX_SMOKE_STORE="${TRIAX_SMOKE_STORE}"
+                                                     TRIAX_SMOKE_PIPELINE="${CMAKE_SOURCE_DIR}/pipeline/smoke.yaml"
+                                                     TRIAX_REPORT_PROGRAM="$<TARGET_FILE:triax-report>")
+gtest_discover_tests(report_smoke_test DISCOVERY_MODE PRE_TEST PROPERTIES FIXTURES_REQUIRED smoke LABELS smoke)

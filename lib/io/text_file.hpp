@@ -33,4 +33,8 @@ std::string csv_number(double value);
 // hold numbers and plain words.)
 std::vector<std::string> split_csv_line(const std::string& line);
 
+// Text safe inside XML/HTML element text and double-quoted attributes
+// (& < > " escaped): the XDMF files and the report's HTML page.
+std::string xml_escaped(const std::string& s);
+
 }  // namespace triax::io

@@ -18,20 +18,6 @@ const char* number_type(XdmfNumber t) {
   return "";
 }
 
-std::string xml_escaped(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 // "/" + "particles/position" is "/particles/position", not "//...".
 std::string below(const std::string& group, const std::string& dataset) {
   return !group.empty() && group.back() == '/' ? group + dataset : group + "/" + dataset;

@@ -79,6 +79,15 @@ std::vector<std::string> summary(const report::StudyInputs& study, const report:
     s.push_back("The specimens here hold at most " + std::to_string(largest) +
                 " particles, against 14,169 to 41,489 in the study (Table 3): numbers from such small cells "
                 "scatter, and the comparison is of trends and orders of magnitude, not of digits.");
+  std::string xdmf;
+  for (const report::MicroRun& m : study.micros) {
+    const std::string path = io::sibling_path(m.path, ".xdmf");
+    if (fs::exists(path)) xdmf += (xdmf.empty() ? "" : ", ") + path;
+  }
+  if (!xdmf.empty())
+    s.push_back("The states open in ParaView, spheres coloured by radius, fraction or coordination and force chains "
+                "as lines (Glyph and Tube filters): " +
+                xdmf + ".");
   s.push_back("Numbers of this run are followed by [k]: --in[k] in the inputs table, with its hash and the "
               "version of the program that wrote it. The paper's numbers come from " +
               report::published().origin + ".");

@@ -50,6 +50,17 @@ TEST(TextFile, CsvTableChecksRowsAndFormatsNumbers) {
   EXPECT_EQ(csv_number(1e5), "100000");
 }
 
+TEST(TextFile, CsvLinesSplitAtCommasTrimmed) {
+  EXPECT_EQ(split_csv_line(" a, b ,c\r"), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(split_csv_line("1,,2,"), (std::vector<std::string>{"1", "", "2", ""}));  // a trailing empty cell kept
+  EXPECT_EQ(split_csv_line(""), std::vector<std::string>{});
+}
+
+TEST(TextFile, XmlEscapingCoversMarkupAndQuotes) {
+  EXPECT_EQ(xml_escaped(R"(a<b & "c">)"), "a&lt;b &amp; &quot;c&quot;&gt;");
+  EXPECT_EQ(xml_escaped("σ_c = 10 kPa"), "σ_c = 10 kPa");
+}
+
 TEST(Xdmf, PointCloudsReferTheirDatasetsWithTypesAndShapes) {
   const std::string x = xdmf_collection(
       "micro.h5",
