@@ -67,6 +67,8 @@ check:
     /consolidation/void_ratio: {relative: 1.0e-3}
   shear:
     peak_stress_ratio: {relative: 0.03}
+  micro:
+    /summary/skeleton_void_ratio: {relative: 1.0e-3}
   fit:
     /peaks/peak_stress_ratio: {relative: 0.03}
   report:

@@ -430,6 +430,18 @@ FigurePlan study_figures(const StudyInputs& study, const Published& published, c
     else
       plan.figures.push_back(eq10_surface(study, *study.fit->eq10));
   }
+  // A figure with an empty panel (Fig. 8 of fines-free specimens only, say)
+  // is not drawn: gnuplot has nothing to scale its axes by.
+  std::vector<Figure> drawable;
+  for (Figure& f : plan.figures) {
+    bool empty_panel = false;
+    for (std::size_t k = 0; k < f.panels.size(); ++k) empty_panel = empty_panel || f.series_in_panel(k) == 0;
+    if (empty_panel)
+      plan.not_drawn.push_back(f.title + ": nothing to plot in these inputs");
+    else
+      drawable.push_back(std::move(f));
+  }
+  plan.figures = std::move(drawable);
   return plan;
 }
 

@@ -92,5 +92,18 @@ TEST(StudyFigures, FitFiguresFollowTheFit) {
   EXPECT_TRUE(plan.not_drawn.size() == 1u) << "only Fig. 6 (no micro)";
 }
 
+TEST(StudyFigures, AFigureWithNothingToPlotIsListedNotDrawn) {
+  const StudyInputs study = testing::synthetic_study({0.0}, {20, 200});  // no fines anywhere
+  const FigurePlan plan = study_figures(study, published(), FigureSettings{});
+  for (const Figure& f : plan.figures) EXPECT_NE(f.name, "fig08_fines_rattlers");
+  const auto listed = [&](const std::string& what) {
+    for (const std::string& n : plan.not_drawn)
+      if (n.find(what) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(listed("Fig. 8: share of fines that are rattlers: nothing to plot"));
+  EXPECT_TRUE(listed("Figs. 14, 15: need shear tests with fines"));
+}
+
 }  // namespace
 }  // namespace triax::report
