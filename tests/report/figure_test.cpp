@@ -11,7 +11,6 @@
 #include <iterator>
 #include <limits>
 #include <optional>
-#include <regex>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -152,10 +151,15 @@ std::size_t count_lines_starting(const std::string& script, const std::string& p
 
 // The colour of each plot item of `script` whose title is `title`, in order.
 std::vector<std::string> colours_of(const std::string& script, const std::string& title) {
+  // A plain search, not std::regex: GCC 12 at -O1 with the sanitizers warns
+  // (-Wmaybe-uninitialized) inside <regex>, which -Werror makes fatal.
   std::vector<std::string> found;
-  const std::regex item("title \"" + title + "\" [^\\n]* lc rgb '(#[0-9a-f]{6})'");
-  for (auto it = std::sregex_iterator(script.begin(), script.end(), item); it != std::sregex_iterator(); ++it)
-    found.push_back((*it)[1]);
+  const std::string item = "title \"" + title + "\" ";
+  for (std::size_t at = script.find(item); at != std::string::npos; at = script.find(item, at + 1)) {
+    const std::size_t end_of_line = script.find('\n', at);
+    const std::size_t colour = script.find(" lc rgb '#", at);
+    if (colour != std::string::npos && colour < end_of_line) found.push_back(script.substr(colour + 9, 7));
+  }
   return found;
 }
 
