@@ -13,7 +13,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kFileKeys = {"description", "vars", "config", "stages", "check", "golden"};
-const std::vector<std::string> kStageKeys = {"description", "program", "foreach", "inputs", "config", "set", "sections"};
+const std::vector<std::string> kStageKeys = {"description", "program", "foreach", "inputs", "config", "set", "sections",
+                                             "resources"};
+const std::vector<std::string> kResourceKeys = {"cpus", "memory", "time"};
 const std::vector<std::string> kInputKeys = {"stage", "where"};
 const std::vector<std::string> kToleranceKeys = {"absolute", "relative"};
 
@@ -275,13 +277,82 @@ std::vector<SetDecl> read_sets(const MapEntry& section) {
   return sets;
 }
 
+bool all_digits(const std::string& text) {
+  return !text.empty() &&
+         std::all_of(text.begin(), text.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+}
+
+// SLURM's --time formats: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS.
+bool is_slurm_time(const std::string& text) {
+  std::string clock = text;
+  const auto dash = text.find('-');
+  if (dash != std::string::npos) {
+    if (!all_digits(text.substr(0, dash))) return false;
+    clock = text.substr(dash + 1);
+  }
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto colon = clock.find(':', start);
+    parts.push_back(clock.substr(start, colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  if (parts.size() > 3) return false;
+  for (const std::string& part : parts)
+    if (!all_digits(part)) return false;
+  for (std::size_t k = 1; k < parts.size(); ++k)
+    if (std::stoi(parts[k]) >= 60) return false;  // minutes and seconds after the first part
+  return true;
+}
+
+// 500M, 4G, 2048 (MB), 1T, 800K: what sbatch --mem takes.
+bool is_slurm_memory(const std::string& text) {
+  if (text.empty()) return false;
+  const char unit = static_cast<char>(std::toupper(static_cast<unsigned char>(text.back())));
+  const bool has_unit = unit == 'K' || unit == 'M' || unit == 'G' || unit == 'T';
+  const std::string number = has_unit ? text.substr(0, text.size() - 1) : text;
+  return all_digits(number) && number.find_first_not_of('0') != std::string::npos;
+}
+
+// resources: {cpus: 4, memory: "4G", time: "02:00:00"}
+Resources read_resources(const MapEntry& section, const std::string& stage) {
+  Resources resources;
+  const std::string what = "the resources of stage '" + stage + "'";
+  const auto entries = map_entries(section.value, section.key_at, what);
+  require_known_keys(entries, kResourceKeys);
+  for (const auto& entry : entries) {
+    if (entry.key == "cpus") {
+      const std::string text = scalar_text(entry.value, entry.key_at, "cpus of stage '" + stage + "'", "an integer >= 1");
+      if (!all_digits(text) || text.size() > 6 || std::stoi(text) < 1)
+        fail(entry.value_at(), "cpus of stage '" + stage + "' must be an integer >= 1, not " + show(entry.value.node));
+      resources.cpus = std::stoi(text);
+    } else if (entry.key == "memory") {
+      const std::string text = scalar_text(entry.value, entry.key_at, "memory of stage '" + stage + "'",
+                                           "a size such as 500M, 4G or 2048 (MB)");
+      if (!is_slurm_memory(text))
+        fail(entry.value_at(), "memory of stage '" + stage + "' must be a size such as 500M, 4G or 2048 (MB), not " +
+                                   show(entry.value.node));
+      resources.memory = text;
+    } else {
+      const std::string text = scalar_text(entry.value, entry.key_at, "time of stage '" + stage + "'",
+                                           "a time limit such as 30, 02:00:00 or 1-12:00:00");
+      if (!is_slurm_time(text))
+        fail(entry.value_at(), "time of stage '" + stage +
+                                   "' must be a SLURM time limit (MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS), "
+                                   "not " + show(entry.value.node));
+      resources.time = text;
+    }
+  }
+  return resources;
+}
+
 StageDecl read_stage(const MapEntry& entry, const Variables& vars, const std::string& directory) {
   if (!is_name(entry.key, true)) {
     fail(entry.key_at, "'" + entry.key +
                            "' is not a stage name, expected letters, digits, _ and -, "
                            "starting with a letter or _");
   }
-  StageDecl stage{entry.key, entry.key_at, {}, {}, {}, {YAML::Node(YAML::NodeType::Null), entry.value.file}, {}, {}};
+  StageDecl stage{entry.key, entry.key_at, {}, {}, {}, {YAML::Node(YAML::NodeType::Null), entry.value.file}, {}, {}, {}};
   const std::string what = "stage '" + entry.key + "'";
   if (!entry.value.node.IsMap()) {
     fail(entry.value_at(), what + " must be a mapping with a program, not " + show(entry.value.node));
@@ -307,6 +378,8 @@ StageDecl read_stage(const MapEntry& entry, const Variables& vars, const std::st
       stage.sets = read_sets(key);
     } else if (key.key == "sections") {
       stage.sections = read_sections(key);
+    } else if (key.key == "resources") {
+      stage.resources = read_resources(key, entry.key);
     }
   }
   // A set into a section the stage does not get would vanish silently.

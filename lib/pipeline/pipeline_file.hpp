@@ -56,6 +56,7 @@ struct StageDecl {
   // gets (and its key hashes) only those, so that a change to another
   // stage's section does not rerun it. Empty: every section.
   std::vector<std::string> sections;
+  Resources resources;  // `resources:` {cpus, memory, time}, for a batch scheduler
 };
 
 struct PipelineFile {

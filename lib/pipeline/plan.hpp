@@ -19,6 +19,18 @@ struct SourceLocation {
   std::string str() const;
 };
 
+// What a stage's runs ask of a batch scheduler (the stage's `resources:`
+// key; `triax run --executor slurm` gives them to sbatch). Not part of a
+// run's key or configuration: a local run and a SLURM run share keys.
+// Empty / 0: not asked for (the cluster's default).
+struct Resources {
+  int cpus = 0;        // --cpus-per-task, >= 1 when given
+  std::string memory;  // --mem: "500M", "4G", "2048" (MB)
+  std::string time;    // --time in a SLURM format: "30", "02:00:00", "1-12:00:00"
+  bool empty() const { return cpus == 0 && memory.empty() && time.empty(); }
+  bool operator==(const Resources&) const = default;
+};
+
 // One concrete run: a stage of the file at one point of its matrix.
 struct PlannedRun {
   // "shear[f=0.2,p=100]": the stage's name, then its matrix variables in
@@ -42,6 +54,7 @@ struct PlannedRun {
   // the program as --in arguments. Each is the id of an earlier run.
   std::vector<std::string> inputs;
   SourceLocation where;  // the stage's entry in the file
+  Resources resources;   // the stage's `resources:` (not hashed)
 };
 
 // What `triax check` compares for a stage (the file's `check:` section).

@@ -139,6 +139,7 @@ Plan expand_plan(const PipelineFile& file) {
       run.stage = stage.name;
       run.program = stage.program;
       run.where = stage.where;
+      run.resources = stage.resources;
       Variables variables = file.vars;
       for (const auto& [name, value] : point) {
         run.matrix[name] = value.node.Scalar();

@@ -21,7 +21,24 @@ TEST_F(PlanErrorTest, UnknownTopLevelKey) {
 
 TEST_F(PlanErrorTest, UnknownStageKey) {
   EXPECT_EQ(error("stages:\n  a:\n    program: p\n    input: [b]\n"),
-            "pipe.yaml:4:5: unknown key 'input' (expected one of: description, program, foreach, inputs, config, set, sections)");
+            "pipe.yaml:4:5: unknown key 'input' (expected one of: description, program, foreach, inputs, config, set, sections, resources)");
+}
+
+TEST_F(PlanErrorTest, BadResources) {
+  const auto with = [&](const std::string& resources) {
+    return error("stages:\n  a:\n    program: p\n    resources: " + resources + "\n");
+  };
+  EXPECT_EQ(with("{cpu: 2}"), "pipe.yaml:4:17: unknown key 'cpu' (expected one of: cpus, memory, time)");
+  EXPECT_EQ(with("{cpus: 0}"), "pipe.yaml:4:23: cpus of stage 'a' must be an integer >= 1, not 0");
+  EXPECT_EQ(with("{cpus: 1.5}"), "pipe.yaml:4:23: cpus of stage 'a' must be an integer >= 1, not 1.5");
+  EXPECT_EQ(with("{memory: 4GB}"),
+            "pipe.yaml:4:25: memory of stage 'a' must be a size such as 500M, 4G or 2048 (MB), not 4GB");
+  EXPECT_TRUE(begins(with("{time: \"2:75:00\"}"),
+                     "pipe.yaml:4:23: time of stage 'a' must be a SLURM time limit (MM, MM:SS, HH:MM:SS, D-HH, "
+                     "D-HH:MM or D-HH:MM:SS), not 2:75:00"))
+      << with("{time: \"2:75:00\"}");
+  EXPECT_TRUE(begins(with("{time: 1-2-3}"), "pipe.yaml:4:23: time of stage 'a' must be a SLURM time limit"));
+  EXPECT_TRUE(begins(with("4"), "pipe.yaml:4:16: the resources of stage 'a' must be a mapping")) << with("4");
 }
 
 TEST_F(PlanErrorTest, MissingProgram) {

@@ -326,5 +326,35 @@ stages:
                        "pipe.yaml:4:15: sections must be a non-empty list"));
 }
 
+TEST_F(PlanExpansionTest, ResourcesGoToEveryRunOfTheStageAndNotIntoItsConfig) {
+  const std::string text =
+      "stages:\n"
+      "  a:\n"
+      "    program: p\n"
+      "    foreach: {v: [1, 2]}\n"
+      "    config: {x: {v: 1}}\n"
+      "    resources: {cpus: 4, memory: 4G, time: \"02:00:00\"}\n"
+      "  b: {program: p, inputs: [a], resources: {time: 1-12, memory: 2048}}\n"
+      "  c: {program: p}\n";
+  const Plan plan = load(text);
+  for (const char* id : {"a[v=1]", "a[v=2]"}) {
+    EXPECT_EQ(plan.run(id).resources.cpus, 4);
+    EXPECT_EQ(plan.run(id).resources.memory, "4G");
+    EXPECT_EQ(plan.run(id).resources.time, "02:00:00");
+  }
+  EXPECT_EQ(plan.run("b").resources, (Resources{0, "2048", "1-12"}));
+  EXPECT_TRUE(plan.run("c").resources.empty());
+  // Not part of the configuration, so not of the key: the same file without
+  // resources gives the same config text.
+  std::string without = text;
+  without.erase(without.find("    resources:"), std::string("    resources: {cpus: 4, memory: 4G, time: \"02:00:00\"}\n").size());
+  const Plan bare = load(without);
+  EXPECT_EQ(bare.run("a[v=2]").config_yaml, plan.run("a[v=2]").config_yaml);
+  EXPECT_EQ(plan.run("a[v=2]").config_yaml.find("resources"), std::string::npos);
+  for (const char* time : {"30", "30:00", "02:00:00", "2-0", "2-12:30", "2-12:30:00"})
+    EXPECT_EQ(load("stages:\n  a: {program: p, resources: {time: \"" + std::string(time) + "\"}}\n").run("a").resources.time,
+              time);
+}
+
 }  // namespace
 }  // namespace triax::pipeline
