@@ -78,6 +78,7 @@ triax_test(pipeline_test
   pipeline/plan_errors_test.cpp
   pipeline/plan_graph_test.cpp
   pipeline/plan_test.cpp
+  pipeline/slurm_test.cpp
   pipeline/status_test.cpp
   pipeline/store_parts_test.cpp
 )
@@ -88,7 +89,8 @@ add_executable(triax-fake-stage pipeline/fake_stage.cpp)
 target_link_libraries(triax-fake-stage PRIVATE triax_io)
 add_dependencies(pipeline_test triax-fake-stage triax)
 target_compile_definitions(pipeline_test PRIVATE TRIAX_FAKE_STAGE="$<TARGET_FILE:triax-fake-stage>"
-                                                 TRIAX_RUNNER="$<TARGET_FILE:triax>")
+                                                 TRIAX_RUNNER="$<TARGET_FILE:triax>"
+                                                 TRIAX_ONE_NODE_CLUSTER="${CMAKE_CURRENT_SOURCE_DIR}/slurm/one_node_cluster.sh")
 
 # The XDMF checker (io/xdmf_check.hpp) for every test that writes XDMF:
 # parses the XML and checks each DataItem against its HDF5 dataset.

@@ -19,6 +19,8 @@ add_library(triax_pipeline
   run_key.cpp
   runs_file.cpp
   scalar_number.cpp
+  slurm_client.cpp
+  slurm_submit.cpp
   stage_order.cpp
   status.cpp
   store.cpp

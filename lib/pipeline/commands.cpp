@@ -1,11 +1,14 @@
 #include "pipeline/commands.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include "pipeline/executor.hpp"
 #include "pipeline/golden.hpp"
 #include "pipeline/launcher.hpp"
 #include "pipeline/lock_file.hpp"
+#include "pipeline/slurm_client.hpp"
+#include "pipeline/slurm_submit.hpp"
 #include "pipeline/status.hpp"
 #include "pipeline/store.hpp"
 #include "pipeline/store_lock.hpp"
@@ -42,18 +45,25 @@ int run_pipeline(const Plan& plan, const Workspace& workspace, int jobs, const s
   return summary.count(Outcome::failed) + summary.count(Outcome::blocked) > 0 ? 1 : 0;
 }
 
-int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out) {
+int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out, SlurmClient* slurm) {
   const Store store(workspace.store_root);
   ProgramIdentities programs(workspace.programs);
   const std::vector<RunStatus> statuses =
       survey(plan, every_run(plan), store, read_lock_file(lock_path_for(plan)), programs);
+  std::map<std::string, std::string> jobs;
+  if (!read_jobs_file(jobs_path(plan, store)).jobs.empty()) {
+    ProcessCommandRunner runner;
+    SlurmClient real(runner);
+    jobs = job_status_lines(plan, workspace, statuses, slurm != nullptr ? *slurm : real);
+  }
   std::size_t width = 0;
   for (const RunStatus& s : statuses) width = std::max(width, s.id.size());
   std::size_t fresh = 0;
   for (const RunStatus& s : statuses) {
     std::string id = s.id;
     id.resize(width, ' ');
-    out << id << "  " << describe(s) << "\n";
+    const auto job = jobs.find(s.id);
+    out << id << "  " << (job != jobs.end() ? job->second : describe(s)) << "\n";
     fresh += s.state == RunState::fresh ? 1 : 0;
   }
   out << fresh << " of " << statuses.size() << " runs fresh (store " << store.root() << ", lock file "

@@ -12,6 +12,8 @@
 
 namespace triax::pipeline {
 
+class SlurmClient;
+
 // Where a command finds the store and the programs.
 struct Workspace {
   std::string store_root;  // absolute
@@ -25,8 +27,10 @@ Workspace default_workspace(const std::string& store_option);
 // `triax run`: progress and the summary go to `log`.
 int run_pipeline(const Plan& plan, const Workspace& workspace, int jobs, const std::vector<std::string>& targets,
                  std::ostream& log);
-// `triax status`: one line per run, fresh or why not.
-int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out);
+// `triax status`: one line per run, fresh or why not; for the runs of the
+// plan's latest SLURM submission (STORE/slurm/PLAN/jobs.yaml) also the
+// job id, its state and its log. `slurm` null: the real sbatch/squeue.
+int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out, SlurmClient* slurm = nullptr);
 // `triax check`: the comparison table; 1 on any failure or missing run.
 int check_pipeline(const Plan& plan, const Workspace& workspace, std::ostream& out);
 // `triax bless`: writes the golden file, lists what changed.

@@ -1,0 +1,191 @@
+#include "pipeline/slurm_client.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <set>
+#include <sstream>
+
+namespace triax::pipeline {
+namespace {
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
+  std::size_t start = 0;
+  while (start < text.size() && text[start] == ' ') ++start;
+  return text.substr(start);
+}
+
+std::string joined(const std::vector<std::string>& words, const std::string& separator) {
+  std::string text;
+  for (const std::string& word : words) {
+    if (!text.empty()) text += separator;
+    text += word;
+  }
+  return text;
+}
+
+std::string failure(const std::vector<std::string>& argv, const CommandResult& result) {
+  std::string text = argv.front() + " failed (exit " + std::to_string(result.exit_code) + ")";
+  const std::string err = trimmed(result.err);
+  if (!err.empty()) text += ": " + err;
+  return text;
+}
+
+}  // namespace
+
+CommandResult ProcessCommandRunner::run(const std::vector<std::string>& argv, const std::string& input) {
+  if (argv.empty()) throw std::invalid_argument("ProcessCommandRunner::run: no command");
+  int in[2], out[2], err[2];
+  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0)
+    throw std::runtime_error("cannot run " + argv.front() + ": pipe: " + std::strerror(errno));
+  std::vector<std::string> words = argv;
+  std::vector<char*> args;
+  for (std::string& word : words) args.push_back(word.data());
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("cannot run " + argv.front() + ": fork: " + std::strerror(errno));
+  if (pid == 0) {
+    // Async-signal-safe calls only (and execvp).
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    if (dup2(in[0], 0) < 0 || dup2(out[1], 1) < 0 || dup2(err[1], 2) < 0) _exit(127);
+    execvp(args[0], args.data());
+    const char message[] = "cannot execute: ";
+    (void)!write(2, message, sizeof message - 1);
+    const char* reason = strerror(errno);
+    (void)!write(2, reason, strlen(reason));
+    _exit(127);
+  }
+  close(in[0]);
+  close(out[1]);
+  close(err[1]);
+  // The input is small (a job script); a child that exits without reading
+  // it must not kill us with SIGPIPE.
+  struct sigaction ignore {}, saved {};
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGPIPE, &ignore, &saved);
+  std::size_t written = 0;
+  while (written < input.size()) {
+    const ssize_t n = write(in[1], input.data() + written, input.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    written += static_cast<std::size_t>(n);
+  }
+  close(in[1]);
+  sigaction(SIGPIPE, &saved, nullptr);
+  CommandResult result;
+  pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
+  std::string* sinks[2] = {&result.out, &result.err};
+  int open_fds = 2;
+  while (open_fds > 0) {
+    if (poll(fds, 2, -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (int k = 0; k < 2; ++k) {
+      if (fds[k].fd < 0 || fds[k].revents == 0) continue;
+      char buffer[4096];
+      const ssize_t n = read(fds[k].fd, buffer, sizeof buffer);
+      if (n > 0) {
+        sinks[k]->append(buffer, static_cast<std::size_t>(n));
+      } else if (n == 0 || errno != EINTR) {
+        close(fds[k].fd);
+        fds[k].fd = -1;
+        --open_fds;
+      }
+    }
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return result;
+}
+
+bool is_live(const std::string& state) {
+  static const std::set<std::string> ended = {"COMPLETED", "FAILED",    "CANCELLED", "TIMEOUT",  "OUT_OF_MEMORY",
+                                              "NODE_FAIL", "PREEMPTED", "BOOT_FAIL", "DEADLINE", "REVOKED",
+                                              "SPECIAL_EXIT", "UNKNOWN"};
+  // "CANCELLED by 0" is how scontrol may write it.
+  const std::string word = state.substr(0, state.find(' '));
+  return ended.count(word) == 0;
+}
+
+std::string SlurmClient::submit(const std::vector<std::string>& sbatch_arguments, const std::string& script) {
+  std::vector<std::string> argv = {"sbatch", "--parsable"};
+  argv.insert(argv.end(), sbatch_arguments.begin(), sbatch_arguments.end());
+  const CommandResult result = runner_.run(argv, script);
+  if (result.exit_code != 0) throw SlurmError(failure(argv, result));
+  // --parsable: "JOBID" or "JOBID;CLUSTER".
+  std::string id = trimmed(result.out);
+  id = id.substr(0, id.find(';'));
+  if (id.empty() || !std::all_of(id.begin(), id.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+    throw SlurmError("sbatch gave no job id (it printed '" + trimmed(result.out) + "')");
+  return id;
+}
+
+std::map<std::string, std::string> scontrol_fields(const std::string& line) {
+  std::map<std::string, std::string> fields;
+  std::istringstream words(line);
+  for (std::string word; words >> word;) {
+    const auto equals = word.find('=');
+    if (equals == std::string::npos || equals == 0) continue;
+    fields.emplace(word.substr(0, equals), word.substr(equals + 1));
+  }
+  return fields;
+}
+
+std::map<std::string, JobState> SlurmClient::states(const std::vector<std::string>& job_ids) {
+  std::map<std::string, JobState> found;
+  if (job_ids.empty()) return found;
+  // Any state, so that recently ended jobs are listed too (MinJobAge).
+  const CommandResult queue =
+      runner_.run({"squeue", "--noheader", "--states=all", "--format=%i|%T|%r", "--jobs=" + joined(job_ids, ",")}, "");
+  if (queue.exit_code == 0) {
+    std::istringstream lines(queue.out);
+    for (std::string line; std::getline(lines, line);) {
+      const auto first = line.find('|');
+      const auto second = line.find('|', first == std::string::npos ? first : first + 1);
+      if (first == std::string::npos || second == std::string::npos) continue;
+      const std::string id = trimmed(line.substr(0, first));
+      if (std::find(job_ids.begin(), job_ids.end(), id) == job_ids.end()) continue;
+      JobState state{trimmed(line.substr(first + 1, second - first - 1)), trimmed(line.substr(second + 1)), ""};
+      if (state.reason == "None") state.reason.clear();
+      found[id] = state;
+    }
+  }
+  for (const std::string& id : job_ids) {
+    // Ended jobs: scontrol gives the exit code too.
+    if (found.count(id) != 0 && is_live(found[id].state)) continue;
+    const CommandResult shown = runner_.run({"scontrol", "show", "job", "-o", id}, "");
+    if (shown.exit_code != 0) continue;
+    const std::map<std::string, std::string> fields = scontrol_fields(shown.out);
+    const auto state = fields.find("JobState");
+    if (state == fields.end()) continue;
+    JobState job{state->second, "", ""};
+    if (const auto reason = fields.find("Reason"); reason != fields.end() && reason->second != "None")
+      job.reason = reason->second;
+    if (const auto code = fields.find("ExitCode"); code != fields.end()) job.exit_code = code->second;
+    found[id] = job;
+  }
+  return found;
+}
+
+void SlurmClient::cancel(const std::vector<std::string>& job_ids) {
+  if (job_ids.empty()) return;
+  std::vector<std::string> argv = {"scancel"};
+  argv.insert(argv.end(), job_ids.begin(), job_ids.end());
+  const CommandResult result = runner_.run(argv, "");
+  if (result.exit_code != 0) throw SlurmError(failure(argv, result));
+}
+
+}  // namespace triax::pipeline
