@@ -75,6 +75,7 @@ triax_test(pipeline_test
   pipeline/executor_test.cpp
   pipeline/golden_test.cpp
   pipeline/interrupt_test.cpp
+  pipeline/job_test.cpp
   pipeline/plan_errors_test.cpp
   pipeline/plan_graph_test.cpp
   pipeline/plan_test.cpp

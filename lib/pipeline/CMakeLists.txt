@@ -9,6 +9,7 @@ add_library(triax_pipeline
   executor.cpp
   golden.cpp
   golden_file.cpp
+  job.cpp
   launcher.cpp
   lock_file.cpp
   pipeline_file.cpp

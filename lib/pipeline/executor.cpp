@@ -133,15 +133,10 @@ class Execution {
 
   void launch(const PlannedRun& run, const RunKey& key, const std::string& why) {
     const std::string dir = store_.make_run_dir(key.key);
-    io::write_text_atomically(dir + "/config.yaml", run.config_yaml);
-    Command command{programs_.of(run.program).path, {"--config", "config.yaml"}, dir, dir + "/log.txt"};
-    if (!run.inputs.empty()) {
-      command.arguments.push_back("--in");
-      for (const InputHash& input : key.inputs) command.arguments.push_back(store_.output_path(outputs_key(input)));
-    }
-    for (const std::string& word : {std::string("--out"), std::string("out.h5"), std::string("--threads"),
-                                    std::to_string(std::max(1, settings_.threads_per_run))})
-      command.arguments.push_back(word);
+    std::vector<std::string> input_outputs;
+    for (const InputHash& input : key.inputs) input_outputs.push_back(store_.output_path(outputs_key(input)));
+    const Command command =
+        prepare_stage_run(run, programs_.of(run.program).path, input_outputs, dir, settings_.threads_per_run);
     const std::string tag = next_tag();
     settings_.progress(tag + " run " + run.id + " (" + run.program + "): " + why);
     const int handle = launcher_.start(command);
@@ -161,11 +156,9 @@ class Execution {
     running_keys_.erase(r.key.key);
     std::erase_if(waiting_for_job_, [&](const auto& entry) { return entry.second.key.key == r.key.key; });
     const double seconds = std::chrono::duration<double>(Clock::now() - r.started).count();
-    const std::string out = r.run_dir + "/out.h5";
-    std::error_code error;
-    const bool wrote = fs::is_regular_file(out, error);
-    if (exit.exit_code == 0 && wrote) {
-      const std::string output = io::file_hash(out);
+    const StageEnd end = stage_end(exit, r.run_dir);
+    if (end.made) {
+      const std::string output = io::file_hash(r.run_dir + "/out.h5");
       store_.commit_run(r.run_dir, r.key.key, output);
       phase_[r.id] = Phase::done;
       outputs_[r.id] = output;
@@ -175,7 +168,7 @@ class Execution {
       summary_.runs.push_back({r.id, Outcome::ran, r.key.key, r.why, store_.log_path(r.key.key), seconds});
       return;
     }
-    const std::string how = exit.exit_code == 0 ? "exit 0 without writing out.h5" : exit.how;
+    const std::string& how = end.how;
     if (stopping_) {
       store_.discard_run(r.run_dir);
       phase_[r.id] = Phase::failed;
@@ -253,6 +246,27 @@ std::vector<std::string> ExecutionSummary::ids(Outcome outcome) const {
 int threads_per_run(int jobs) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::max(1, cores / std::max(1, jobs));
+}
+
+Command prepare_stage_run(const PlannedRun& run, const std::string& program_path,
+                          const std::vector<std::string>& input_outputs, const std::string& run_dir, int threads) {
+  io::write_text_atomically(run_dir + "/config.yaml", run.config_yaml);
+  Command command{program_path, {"--config", "config.yaml"}, run_dir, run_dir + "/log.txt"};
+  if (!run.inputs.empty()) {
+    command.arguments.push_back("--in");
+    for (const std::string& input : input_outputs) command.arguments.push_back(input);
+  }
+  for (const std::string& word :
+       {std::string("--out"), std::string("out.h5"), std::string("--threads"), std::to_string(std::max(1, threads))})
+    command.arguments.push_back(word);
+  return command;
+}
+
+StageEnd stage_end(const ProcessExit& exit, const std::string& run_dir) {
+  std::error_code error;
+  const bool wrote = fs::is_regular_file(run_dir + "/out.h5", error);
+  if (exit.exit_code == 0 && wrote) return {true, ""};
+  return {false, exit.exit_code == 0 ? "exit 0 without writing out.h5" : exit.how};
 }
 
 ExecutionSummary execute(const Plan& plan, const std::vector<std::string>& ids, const Store& store,

@@ -49,6 +49,23 @@ struct ExecutionSettings {
 
 int threads_per_run(int jobs);
 
+// How a stage run is executed, by `triax run` and by `triax job` alike:
+// writes run.config_yaml to RUN_DIR/config.yaml and returns the command
+//   PROGRAM --config config.yaml [--in INPUT.h5 ...] --out out.h5 --threads T
+// in RUN_DIR, its stdout and stderr to RUN_DIR/log.txt. input_outputs: the
+// store paths of the inputs' out.h5, in run.inputs order.
+Command prepare_stage_run(const PlannedRun& run, const std::string& program_path,
+                          const std::vector<std::string>& input_outputs, const std::string& run_dir, int threads);
+
+// Whether the program of a run in run_dir that ended with `exit` made the
+// run: exit 0 with out.h5 written. Else `how` says how it ended ("exit 2",
+// "killed by signal 15", "exit 0 without writing out.h5").
+struct StageEnd {
+  bool made = false;
+  std::string how;
+};
+StageEnd stage_end(const ProcessExit& exit, const std::string& run_dir);
+
 // Runs `ids` (plan order with every input included, as runs_for_targets
 // gives) into the store, updating the lock file at lock_path. The caller
 // holds the store lock (store_lock.hpp). Removes runs a killed runner left

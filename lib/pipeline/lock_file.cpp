@@ -1,6 +1,13 @@
 #include "pipeline/lock_file.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <map>
 
 #include "io/text_file.hpp"
@@ -74,6 +81,26 @@ std::string lock_file_text(const LockFile& lock) {
 
 void write_lock_file(const std::string& path, const LockFile& lock) {
   io::write_text_atomically(path, lock_file_text(lock));
+}
+
+std::string lock_file_flock_path(const std::string& path) { return path + ".flock"; }
+
+void record_lock_entry(const std::string& path, const std::string& run_id, const LockEntry& entry) {
+  const std::string side = lock_file_flock_path(path);
+  const int fd = ::open(side.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(side + ": cannot open: " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }  // releases the flock
+  } closer{fd};
+  while (::flock(fd, LOCK_EX) != 0) {
+    if (errno != EINTR) throw std::runtime_error(side + ": cannot lock: " + std::strerror(errno));
+  }
+  LockFile lock = read_lock_file(path);
+  const auto known = lock.runs.find(run_id);
+  if (known != lock.runs.end() && known->second == entry) return;
+  lock.runs[run_id] = entry;
+  write_lock_file(path, lock);
 }
 
 }  // namespace triax::pipeline

@@ -50,4 +50,15 @@ LockFile read_lock_file(const std::string& path);
 std::string lock_file_text(const LockFile& lock);
 void write_lock_file(const std::string& path, const LockFile& lock);
 
+// PATH.flock: the side file whose exclusive flock serializes
+// record_lock_entry's read-merge-write of the lock file at PATH.
+std::string lock_file_flock_path(const std::string& path);
+
+// Sets one run's entry in the lock file at `path`, keeping every other
+// entry: reads the file, merges, and rewrites it atomically while holding
+// an exclusive flock of lock_file_flock_path(path) (waiting for it), so
+// that processes recording different runs at once (SLURM jobs, job.hpp)
+// never lose each other's entries. Does not rewrite an unchanged file.
+void record_lock_entry(const std::string& path, const std::string& run_id, const LockEntry& entry);
+
 }  // namespace triax::pipeline
