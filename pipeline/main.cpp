@@ -59,7 +59,9 @@ int main(int argc, char** argv) {
         return equals == std::string::npos || equals == 0 || option.rfind("-", 0) == 0
                    ? std::string("expected KEY=VALUE such as qos=short, not " + option)
                    : std::string();
-      });
+      })
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);  // one KEY=VALUE per --slurm-opt, not the targets
   run->add_flag("--wait", slurm.wait,
                 "slurm: wait until every job ended, printing state changes, then summarise (exit 0 only if every "
                 "run is fresh); nothing is cancelled");

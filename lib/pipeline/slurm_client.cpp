@@ -164,8 +164,11 @@ std::map<std::string, JobState> SlurmClient::states(const std::vector<std::strin
     }
   }
   for (const std::string& id : job_ids) {
-    // Ended jobs: scontrol gives the exit code too.
-    if (found.count(id) != 0 && is_live(found[id].state)) continue;
+    // Jobs squeue no longer lists, and failed ones: scontrol gives the
+    // exit code too.
+    if (const auto listed = found.find(id);
+        listed != found.end() && (is_live(listed->second.state) || listed->second.state == "COMPLETED"))
+      continue;
     const CommandResult shown = runner_.run({"scontrol", "show", "job", "-o", id}, "");
     if (shown.exit_code != 0) continue;
     const std::map<std::string, std::string> fields = scontrol_fields(shown.out);

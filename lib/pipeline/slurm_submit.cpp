@@ -41,7 +41,12 @@ std::string quoted(const std::string& word) {
   return text;
 }
 
-std::string absolute(const std::string& path) { return fs::absolute(path).lexically_normal().string(); }
+// Absolute, normal, without a trailing '/' ("." gives the current directory).
+std::string absolute(const std::string& path) {
+  fs::path normal = fs::absolute(path).lexically_normal();
+  if (normal.filename().empty() && normal.has_relative_path()) normal = normal.parent_path();
+  return normal.string();
+}
 
 std::string joined(const std::vector<std::string>& words, const std::string& separator) {
   std::string text;
@@ -186,7 +191,10 @@ std::vector<JobView> view_jobs(const Plan& plan, const JobsFile& jobs, const Wor
     if (view.ended && !view.completed) {
       for (const std::string& input : job.inputs) {
         const auto other = by_run.find(input);
-        if (other == by_run.end() || !other->second->ended || other->second->completed) continue;
+        // An input SLURM and the store know nothing of is no evidence.
+        if (other == by_run.end() || !other->second->ended || other->second->completed ||
+            other->second->slurm.state == "UNKNOWN")
+          continue;
         view.failed_input = input;
         view.failed_input_state = other->second->state_text();
         break;

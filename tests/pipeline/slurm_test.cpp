@@ -353,6 +353,52 @@ TEST_F(SlurmSubmitTest, JobsSlurmForgotAreJudgedByTheStore) {
   EXPECT_EQ(fake_.submitted_runs().back(), "other");
 }
 
+// The triax executable with sbatch, squeue and scontrol replaced on PATH
+// by scripts that record their arguments (and sbatch its stdin).
+TEST(SlurmCliTest, RunWithTheSlurmExecutorCallsSbatchWithTheJobScriptOnItsStdin) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "SlurmCliTest";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bin");
+  const auto script = [&](const std::string& name, const std::string& body) {
+    std::ofstream(dir / "bin" / name) << "#!/bin/sh\n" << body;
+    fs::permissions(dir / "bin" / name, fs::perms::owner_all);
+  };
+  script("sbatch", "echo \"$@\" >> \"" + (dir / "sbatch.args").string() + "\"\ncat >> \"" +
+                       (dir / "sbatch.stdin").string() + "\"\nn=$(cat \"" + (dir / "n").string() +
+                       "\" 2>/dev/null || echo 40)\nn=$((n + 1))\necho $n > \"" + (dir / "n").string() +
+                       "\"\necho \"$n;cluster\"\n");
+  script("squeue", "exit 0\n");
+  script("scontrol", "echo 'slurm_load_jobs error: Invalid job id specified' >&2\nexit 1\n");
+  std::ofstream(dir / "pipe.yaml") << "stages:\n  a: {program: triax-fake-stage}\n"
+                                      "  b: {program: triax-fake-stage, inputs: [a], resources: {cpus: 2}}\n";
+  const std::string command = "cd '" + dir.string() + "' && PATH='" + (dir / "bin").string() + ":'\"$PATH\" '" +
+                              TRIAX_RUNNER + "' run pipe.yaml --store s --executor slurm --slurm-opt qos=low "
+                              "--slurm-opt exclusive=user b -j 3 > out.txt 2> err.txt";
+  const int status = std::system(command.c_str());
+  const std::string err = read_text((dir / "err.txt").string());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << err;
+  EXPECT_TRUE(contains(err, "-j is ignored with --executor slurm")) << err;
+  EXPECT_TRUE(contains(err, "submitted a as job 41 (missing)")) << err;
+  EXPECT_TRUE(contains(err, "submitted b as job 42 (waits for a)")) << err;
+  const std::string store = (dir / "s").string();
+  EXPECT_EQ(read_text((dir / "sbatch.args").string()),
+            "--parsable --job-name=triax:pipe:a --output=" + store + "/slurm/pipe/a.%j.log --chdir=" + dir.string() +
+                " --kill-on-invalid-dep=yes --qos=low --exclusive=user\n"
+                "--parsable --job-name=triax:pipe:b --output=" + store + "/slurm/pipe/b.%j.log --chdir=" +
+                dir.string() + " --dependency=afterok:41 --kill-on-invalid-dep=yes --cpus-per-task=2 --qos=low "
+                "--exclusive=user\n");
+  EXPECT_TRUE(contains(read_text((dir / "sbatch.stdin").string()),
+                       "exec '" + fs::canonical(TRIAX_RUNNER).string() + "' job '" + (dir / "pipe.yaml").string() +
+                           "' 'b' --store '" + store + "'\n"));
+  EXPECT_EQ(read_jobs_file(store + "/slurm/pipe/jobs.yaml").jobs.size(), 2u);
+  // Status: jobs SLURM does not know, runs not in the store: UNKNOWN.
+  std::system(("cd '" + dir.string() + "' && PATH='" + (dir / "bin").string() + ":'\"$PATH\" '" + TRIAX_RUNNER +
+               "' status pipe.yaml --store s > out.txt 2> err.txt")
+                  .c_str());
+  const std::string out = read_text((dir / "out.txt").string());
+  EXPECT_TRUE(contains(out, "b  waits for a; job 42 UNKNOWN, log: " + store + "/slurm/pipe/b.42.log\n")) << out;
+}
+
 // ---------------------------------------------------------------------------
 // A real one-node SLURM cluster.
 
