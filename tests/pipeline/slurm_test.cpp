@@ -3,8 +3,11 @@
 // in-process by run_job when the fake "schedules" them), then against a
 // real one-node cluster (tests/slurm/one_node_cluster.sh), which the
 // SlurmCluster tests skip, loudly, when it cannot be started.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -420,6 +423,10 @@ class SlurmClusterTest : public io::testing::FreshDirTest {
  protected:
   static void SetUpTestSuite() {
     skip_reason_.clear();
+    // ctest runs each test in its own process, in parallel: one cluster at
+    // a time (two starting at once race for the same ports).
+    lock_fd_ = ::open("/tmp/triax-one-node-cluster.lock", O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd_ >= 0) ::flock(lock_fd_, LOCK_EX);
     char pattern[] = "/tmp/triax-slurm-cluster-XXXXXX";
     if (::mkdtemp(pattern) == nullptr) {
       skip_reason_ = "cannot make a temporary directory for the cluster";
@@ -450,12 +457,16 @@ class SlurmClusterTest : public io::testing::FreshDirTest {
     ::setenv("SLURM_CONF", conf.c_str(), 1);
   }
   static void TearDownTestSuite() {
-    if (cluster_dir_.empty()) return;
-    int code = 0;
-    shell_output("'" + std::string(TRIAX_ONE_NODE_CLUSTER) + "' stop '" + cluster_dir_ + "' 2>&1", &code);
-    std::error_code error;
-    fs::remove_all(cluster_dir_, error);
-    ::unsetenv("SLURM_CONF");
+    if (!cluster_dir_.empty()) {
+      int code = 0;
+      shell_output("'" + std::string(TRIAX_ONE_NODE_CLUSTER) + "' stop '" + cluster_dir_ + "' 2>&1", &code);
+      std::error_code error;
+      fs::remove_all(cluster_dir_, error);
+      cluster_dir_.clear();
+      ::unsetenv("SLURM_CONF");
+    }
+    if (lock_fd_ >= 0) ::close(lock_fd_);
+    lock_fd_ = -1;
   }
   void SetUp() override {
     if (!skip_reason_.empty()) {
@@ -495,8 +506,10 @@ class SlurmClusterTest : public io::testing::FreshDirTest {
 
   static std::string cluster_dir_;
   static std::string skip_reason_;
+  static int lock_fd_;
   std::string out_, err_;
 };
+int SlurmClusterTest::lock_fd_ = -1;
 std::string SlurmClusterTest::cluster_dir_;
 std::string SlurmClusterTest::skip_reason_;
 
@@ -589,7 +602,7 @@ TEST_F(SlurmClusterTest, AKilledJobCancelsItsDependentsAndARerunSubmitsOnlyThem)
 }
 
 TEST_F(SlurmClusterTest, PerRunOverheadOfSlurmAgainstALocalRun) {
-  const int n = 8;
+  const int n = 16;
   std::string values;
   for (int k = 1; k <= n; ++k) values += (k > 1 ? ", " : "") + std::to_string(k);
   const std::string text = "stages:\n  t:\n    program: triax-fake-stage\n    foreach: {v: [" + values +
