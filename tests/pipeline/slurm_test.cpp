@@ -442,6 +442,8 @@ class SlurmClusterTest : public io::testing::FreshDirTest {
       skip_reason_ = (code == 77 ? "one_node_cluster.sh start exited 77 (no SLURM here): "
                                  : "one_node_cluster.sh start failed (exit " + std::to_string(code) + "): ") +
                      err;
+      std::error_code error;
+      fs::remove_all(cluster_dir_, error);  // start stopped what it started
       cluster_dir_.clear();
       return;
     }
