@@ -9,6 +9,7 @@ add_library(triax_pipeline
   executor.cpp
   golden.cpp
   golden_file.cpp
+  job.cpp
   launcher.cpp
   lock_file.cpp
   pipeline_file.cpp
@@ -19,6 +20,8 @@ add_library(triax_pipeline
   run_key.cpp
   runs_file.cpp
   scalar_number.cpp
+  slurm_client.cpp
+  slurm_submit.cpp
   stage_order.cpp
   status.cpp
   store.cpp
