@@ -120,3 +120,12 @@ target_compile_definitions(report_smoke_test PRIVATE TRIAX_SMOKE_STORE="${TRIAX_
                                                      TRIAX_SMOKE_PIPELINE="${CMAKE_SOURCE_DIR}/pipeline/smoke.yaml"
                                                      TRIAX_REPORT_PROGRAM="$<TARGET_FILE:triax-report>")
 gtest_discover_tests(report_smoke_test DISCOVERY_MODE PRE_TEST PROPERTIES FIXTURES_REQUIRED smoke LABELS smoke)
+
+# The smoke pipeline through SLURM on a one-node cluster (issue 7), after
+# the local run: every output hash equal, then `triax check`. Skipped (77)
+# where the daemons cannot start (Debian: slurmctld slurmd slurm-client munge).
+add_test(NAME SmokePipeline.ThroughSlurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/smoke_through_slurm.sh $<TARGET_FILE:triax>
+                 ${CMAKE_SOURCE_DIR}/pipeline/smoke.yaml ${TRIAX_SMOKE_STORE} ${CMAKE_BINARY_DIR}/smoke-slurm-store)
+set_tests_properties(SmokePipeline.ThroughSlurm PROPERTIES FIXTURES_REQUIRED smoke LABELS "smoke;slurm"
+                     SKIP_RETURN_CODE 77 ENVIRONMENT_MODIFICATION "OMP_NUM_THREADS=unset:")

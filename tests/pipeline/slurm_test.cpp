@@ -603,7 +603,10 @@ TEST_F(SlurmClusterTest, AKilledJobCancelsItsDependentsAndARerunSubmitsOnlyThem)
   EXPECT_TRUE(contains(out_, "5 of 5 runs fresh")) << out_;
 }
 
-TEST_F(SlurmClusterTest, PerRunOverheadOfSlurmAgainstALocalRun) {
+// A measurement, not a test (timings do not belong in the suite): run it on
+// purpose with
+//   build/bin/pipeline_test --gtest_also_run_disabled_tests --gtest_filter='*PerRunOverhead*'
+TEST_F(SlurmClusterTest, DISABLED_PerRunOverheadOfSlurmAgainstALocalRun) {
   const int n = 16;
   std::string values;
   for (int k = 1; k <= n; ++k) values += (k > 1 ? ", " : "") + std::to_string(k);
