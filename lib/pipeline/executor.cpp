@@ -21,11 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string seconds_text(double seconds) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.1f s", seconds);
-  return buffer;
-}
 
 class Execution {
  public:
@@ -299,6 +294,12 @@ std::string log_tail(const std::string& path, std::size_t lines) {
   std::string text;
   for (const std::string& line : last) text += (text.empty() ? "    | " : "\n    | ") + line;
   return text;
+}
+
+std::string seconds_text(double seconds) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f s", seconds);
+  return buffer;
 }
 
 }  // namespace triax::pipeline

@@ -78,6 +78,9 @@ ExecutionSummary execute(const Plan& plan, const std::vector<std::string>& ids, 
 // run, a line saying what and where its log is.
 std::string summary_text(const ExecutionSummary& summary);
 
+// "12.3 s": a run's duration in progress lines.
+std::string seconds_text(double seconds);
+
 // The last `lines` lines of a text file ("" if unreadable).
 std::string log_tail(const std::string& path, std::size_t lines);
 

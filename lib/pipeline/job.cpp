@@ -94,12 +94,6 @@ int job_threads() {
   return threads_per_run(1);
 }
 
-std::string seconds_text(double seconds) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.1f s", seconds);
-  return buffer;
-}
-
 class Job {
  public:
   Job(const Plan& plan, const Workspace& workspace, const std::string& run_id, std::ostream& log,

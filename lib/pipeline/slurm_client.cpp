@@ -23,14 +23,6 @@ std::string trimmed(std::string text) {
   return text.substr(start);
 }
 
-std::string joined(const std::vector<std::string>& words, const std::string& separator) {
-  std::string text;
-  for (const std::string& word : words) {
-    if (!text.empty()) text += separator;
-    text += word;
-  }
-  return text;
-}
 
 std::string failure(const std::vector<std::string>& argv, const CommandResult& result) {
   std::string text = argv.front() + " failed (exit " + std::to_string(result.exit_code) + ")";
@@ -189,6 +181,15 @@ void SlurmClient::cancel(const std::vector<std::string>& job_ids) {
   argv.insert(argv.end(), job_ids.begin(), job_ids.end());
   const CommandResult result = runner_.run(argv, "");
   if (result.exit_code != 0) throw SlurmError(failure(argv, result));
+}
+
+std::string joined(const std::vector<std::string>& words, const std::string& separator) {
+  std::string text;
+  for (const std::string& word : words) {
+    if (!text.empty()) text += separator;
+    text += word;
+  }
+  return text;
 }
 
 }  // namespace triax::pipeline

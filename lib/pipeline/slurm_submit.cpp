@@ -48,15 +48,6 @@ std::string absolute(const std::string& path) {
   return normal.string();
 }
 
-std::string joined(const std::vector<std::string>& words, const std::string& separator) {
-  std::string text;
-  for (const std::string& word : words) {
-    if (!text.empty()) text += separator;
-    text += word;
-  }
-  return text;
-}
-
 std::string log_pattern(const Plan& plan, const PlannedRun& run, const Store& store) {
   return slurm_dir(plan, store) + "/" + run.id + ".%j.log";
 }
