@@ -21,7 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-
 class Execution {
  public:
   Execution(const Plan& plan, const std::vector<std::string>& ids, const Store& store, std::string lock_path,

@@ -36,16 +36,6 @@ class InterruptTest : public RunnerTest {
     }
     return pid;
   }
-  // Waits up to 5 s for `done`.
-  template <typename Condition>
-  bool eventually(Condition done) {
-    const auto until = Clock::now() + std::chrono::seconds(5);
-    while (Clock::now() < until) {
-      if (done()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  }
   // consolidate sleeps: a runner is caught while it runs.
   void make_consolidate_slow() { set_config("consolidate", testing::fake_config(2, "  sleep_seconds: 30\n")); }
   // consolidate's program has started (its first log line is out).

@@ -73,15 +73,6 @@ class JobTest : public RunnerTest {
     close(ready[0]);
     return pid;
   }
-  template <typename Condition>
-  bool eventually(Condition done) {
-    const auto until = Clock::now() + std::chrono::seconds(5);
-    while (Clock::now() < until) {
-      if (done()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  }
 
   std::string job_log_;
 };

@@ -8,10 +8,12 @@
 //   other (independent)
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../io/test_support.hpp"
@@ -50,6 +52,16 @@ inline std::string fake_config(double value, const std::string& extra = "") {
 
 class RunnerTest : public io::testing::FreshDirTest {
  protected:
+  // Waits up to 5 s for `done` (a forked runner or job to reach a state).
+  template <typename Condition>
+  static bool eventually(Condition done) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (std::chrono::steady_clock::now() < until) {
+      if (done()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
   void SetUp() override {
     FreshDirTest::SetUp();
     fs::create_directories(dir_ / "bin");
