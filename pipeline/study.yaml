@@ -4,18 +4,18 @@ description: >
   density scaling; 70 drained triaxial tests, their micro-analysis and the
   fitted criteria. Days to weeks on a workstation (presets/study.yaml has
   the cost per test): run it on a cluster, or pick targets, e.g.
-  `triax run pipeline/study.yaml 'shear[f=0.20,coarse=1839,p=100]'`.
+  `triax run pipeline/study.yaml 'shear[f=0.20,coarse=1839,fine=29408,p=100]'`.
 vars:
-  # Table 3 (data/table3_specimens.csv): the coarse count per fines content;
-  # the fines follow from f / (1 - f) N_coarse R^3 (within 0.2 % of the table).
+  # Table 3 (data/table3_specimens.csv): the exact counts per fines content
+  # (f names the run; the counts make the specimen).
   specimens:
-    - {f: 0.00, coarse: 14169}
-    - {f: 0.05, coarse: 3775}
-    - {f: 0.10, coarse: 3959}
-    - {f: 0.15, coarse: 3378}
-    - {f: 0.20, coarse: 1839}
-    - {f: 0.25, coarse: 1466}
-    - {f: 0.30, coarse: 1173}
+    - {f: 0.00, coarse: 14169, fine: 0}
+    - {f: 0.05, coarse: 3775, fine: 12699}
+    - {f: 0.10, coarse: 3959, fine: 28122}
+    - {f: 0.15, coarse: 3378, fine: 38111}
+    - {f: 0.20, coarse: 1839, fine: 29408}
+    - {f: 0.25, coarse: 1466, fine: 31260}
+    - {f: 0.30, coarse: 1173, fine: 32159}
   pressures: [10, 20, 50, 100, 200, 300, 400, 600, 800, 1000]
 config: presets/study.yaml
 stages:
@@ -24,8 +24,8 @@ stages:
     sections: [specimen, pack, material, numerics]
     foreach: {specimen: "${specimens}"}
     set:
-      specimen.fines_content: "${f}"
       specimen.coarse_count: "${coarse}"
+      specimen.fine_count: "${fine}"
   consolidate:
     program: triax-consolidate
     sections: [consolidate, material, numerics]

@@ -18,8 +18,9 @@ CompressionProgress equilibrium_progress(const dem::System& system, double targe
   return p;
 }
 
-IsotropicCompression::IsotropicCompression(dem::System& system, const CompressionSettings& settings)
-    : settings_(settings) {
+IsotropicCompression::IsotropicCompression(dem::System& system, const CompressionSettings& settings,
+                                           std::uint64_t steps_taken)
+    : settings_(settings), steps_(steps_taken) {
   const auto& radii = system.particles().radius;
   const double r_min = radii.empty() ? 0.0 : *std::min_element(radii.begin(), radii.end());
   const double cap = settings.max_wall_travel_per_step * r_min / system.timestep();

@@ -40,8 +40,9 @@ struct CompressionResult {
 // in the walls), so a checkpoint needs steps() alone.
 class IsotropicCompression {
  public:
-  // Servo-controls all six walls of `system` at the target (not on resume).
-  IsotropicCompression(dem::System& system, const CompressionSettings& settings);
+  // Servo-controls all six walls of `system` at the target (not on resume),
+  // counting steps from `steps_taken` (a compression that follows another).
+  IsotropicCompression(dem::System& system, const CompressionSettings& settings, std::uint64_t steps_taken = 0);
   // Continue one that had taken `steps_taken` steps (a checkpoint).
   IsotropicCompression(const CompressionSettings& settings, std::uint64_t steps_taken);
 

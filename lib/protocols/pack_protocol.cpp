@@ -31,13 +31,19 @@ std::uint64_t checkpoint_steps(const ProtocolCheckpoint& c, const PackSettings& 
     throw std::invalid_argument("pack checkpoint: made by protocol '" + c.protocol + "', not 'pack'");
   // The settings decide every step; a checkpoint of other settings would
   // silently give another result.
-  if (scalar(c, "target_stress") != settings.pressure || scalar(c, "check_interval") !=
-                                                             static_cast<double>(settings.check_interval))
-    throw std::invalid_argument("pack checkpoint: made with another pressure or check interval");
+  if (scalar(c, "target_stress") != settings.pressure ||
+      scalar(c, "check_interval") != static_cast<double>(settings.check_interval) ||
+      scalar(c, "precompression_factor") != settings.precompression_factor)
+    throw std::invalid_argument("pack checkpoint: made with another pressure, precompression or check interval");
   const double steps = scalar(c, "steps");
   if (!(steps >= 0) || steps != std::floor(steps) || steps > 9007199254740992.0)
     throw std::invalid_argument("pack checkpoint: steps is not a non-negative integer");
   return static_cast<std::uint64_t>(steps);
+}
+
+const ProtocolCheckpoint& validated(const ProtocolCheckpoint& c, const PackSettings& settings) {
+  checkpoint_steps(c, settings);
+  return c;
 }
 
 }  // namespace
@@ -50,6 +56,17 @@ CompressionSettings compression_settings(const PackSettings& s) {
   c.gain_factor = s.servo_gain;
   c.max_steps = s.max_steps;
   c.check_interval = s.check_interval;
+  return c;
+}
+
+CompressionSettings precompression_settings(const PackSettings& s) {
+  CompressionSettings c = compression_settings(s);
+  c.target_stress = s.precompression_factor * s.pressure;
+  // Measured: a looser first equilibrium (1e-3) leaves the rearranging to
+  // the final stage, at the slow pace of the lower pressure (binary, 3400
+  // particles: 492k steps in all against 260k). The walls need not be as
+  // exact: only the final stage's state is kept.
+  c.stress_tolerance = std::max(0.01, s.stress_tolerance);
   return c;
 }
 
@@ -106,34 +123,60 @@ double max_overlap_over_min_radius(const dem::System& system) {
 PackProtocol::PackProtocol(const dem::SystemState& initial, const PackSettings& settings)
     : settings_(settings),
       system_(std::make_unique<dem::System>(with_friction(initial, settings.friction))),
-      compression_(*system_, compression_settings(settings)) {}
+      stage_(settings.precompression_factor > 1.0 ? 0 : 1),
+      compression_(*system_, stage_ == 0 ? precompression_settings(settings) : compression_settings(settings)) {}
 
 PackProtocol::PackProtocol(const ProtocolCheckpoint& checkpoint, const PackSettings& settings)
     : settings_(settings),
-      system_(std::make_unique<dem::System>(checkpoint.system)),
-      compression_(compression_settings(settings), checkpoint_steps(checkpoint, settings)) {}
+      system_(std::make_unique<dem::System>(validated(checkpoint, settings).system)),
+      stage_(static_cast<int>(scalar(checkpoint, "stage"))),
+      precompression_steps_(static_cast<std::uint64_t>(scalar(checkpoint, "precompression_steps"))),
+      compression_(stage_ == 0 ? precompression_settings(settings) : compression_settings(settings),
+                   checkpoint_steps(checkpoint, settings)) {
+  if (stage_ != 0 && stage_ != 1) throw std::invalid_argument("pack checkpoint: stage is neither 0 nor 1");
+}
 
-bool PackProtocol::advance(std::uint64_t steps) { return compression_.advance(*system_, steps); }
+void PackProtocol::finish_precompression() {
+  precompression_steps_ = compression_.steps();
+  stage_ = 1;
+  // The final stage counts on from here, within the same max_steps.
+  compression_ = IsotropicCompression(*system_, compression_settings(settings_), precompression_steps_);
+}
+
+bool PackProtocol::advance(std::uint64_t steps) {
+  const std::uint64_t until = compression_.steps() + steps;
+  if (precompressing()) {
+    compression_.advance(*system_, steps);
+    if (!compression_.converged()) return done();  // not there yet, or out of steps in the first stage
+    finish_precompression();
+  }
+  if (compression_.steps() < until) compression_.advance(*system_, until - compression_.steps());
+  return done();
+}
 
 double PackProtocol::fraction_done() const {
   if (done()) return 1.0;
   const CompressionProgress& p = compression_.last();
   if (p.steps == 0) return 0.0;
-  // Rough: half for reaching the pressure, half for the unbalanced force
-  // ratio falling (on a log scale) from 1 to its limit.
+  // Rough: per stage, half for reaching its pressure, half for the
+  // unbalanced force ratio falling (on a log scale) from 1 to its limit;
+  // the precompression counts for 0.4 of the whole (measured: about half
+  // the steps), the final stage for the rest.
   const double stress = std::clamp(1.0 - p.worst_wall_error, 0.0, 1.0);
-  const double ratio = p.unbalanced_ratio > 0 ? std::log(std::min(p.unbalanced_ratio, 1.0)) /
-                                                    std::log(settings_.unbalanced_ratio_limit)
-                                              : 1.0;
-  return 0.5 * stress + 0.5 * std::clamp(ratio, 0.0, 1.0);
+  const double limit = compression_.settings().unbalanced_limit;
+  const double ratio = p.unbalanced_ratio > 0 ? std::log(std::min(p.unbalanced_ratio, 1.0)) / std::log(limit) : 1.0;
+  const double stage_done = 0.5 * stress + 0.5 * std::clamp(ratio, 0.0, 1.0);
+  if (settings_.precompression_factor <= 1.0) return stage_done;
+  return precompressing() ? 0.4 * stage_done : 0.4 + 0.6 * stage_done;
 }
 
 std::string PackProtocol::progress_text() const {
   const CompressionProgress& p = compression_.last();
-  char text[200];
-  std::snprintf(text, sizeof text, "step %llu, unbalanced ratio %.2e (limit %.0e), wall stress %.4g kPa (worst %.2f %% off)",
-                static_cast<unsigned long long>(compression_.steps()), p.unbalanced_ratio,
-                settings_.unbalanced_ratio_limit, p.mean_stress / 1e3, 100.0 * p.worst_wall_error);
+  char text[240];
+  std::snprintf(text, sizeof text, "%sstep %llu, unbalanced ratio %.2e (limit %.0e), wall stress %.4g kPa (worst %.2f %% off)",
+                precompressing() ? "precompression, " : "", static_cast<unsigned long long>(compression_.steps()),
+                p.unbalanced_ratio, compression_.settings().unbalanced_limit, p.mean_stress / 1e3,
+                100.0 * p.worst_wall_error);
   return text;
 }
 
@@ -144,6 +187,9 @@ ProtocolCheckpoint PackProtocol::checkpoint() const {
   c.scalars["steps"] = static_cast<double>(compression_.steps());
   c.scalars["target_stress"] = settings_.pressure;
   c.scalars["check_interval"] = static_cast<double>(settings_.check_interval);
+  c.scalars["precompression_factor"] = settings_.precompression_factor;
+  c.scalars["stage"] = stage_;
+  c.scalars["precompression_steps"] = static_cast<double>(precompression_steps_);
   return c;
 }
 
@@ -164,6 +210,7 @@ PackSummary PackProtocol::summary() const {
   out.worst_wall_error = e.worst_wall_error;
   out.mean_coordination = dem::mean_coordination_number(s);
   out.steps = compression_.steps();
+  out.precompression_steps = precompressing() ? compression_.steps() : precompression_steps_;
   return out;
 }
 

@@ -28,7 +28,9 @@
 //   pack.stress_tolerance           0.005   1      (0, 1)   equilibrium: every wall within this
 //                                                           relative error of the target
 //   pack.servo_gain                 0.5     1      (0, 1]   servo beta in G = beta A_w / (k_walls dt)
-//   pack.max_steps                  50000000 1     [1, 1e12] non-convergence within it: exit 1
+//   pack.precompression_factor      10      1      [1, 1000] first to this times the pressure, then back
+//                                                           (1: straight to the pressure)
+//   pack.max_steps                  50000000 1     [1, 1e12] both stages; non-convergence within it: exit 1
 // (the other numbers, the check interval of 200 steps and the wall speed
 // cap of 1e-3 r_min per step, are CompressionSettings' defaults).
 //
@@ -55,6 +57,15 @@ namespace triax::protocols {
 
 struct PackSettings {
   double pressure = 10e3;                // Pa
+  // The compression first goes to equilibrium at precompression_factor x
+  // pressure (the same unbalanced ratio limit, walls within 1 %), then the
+  // walls servo back to the pressure itself (1 = one stage).
+  // Why (measured, README "A pack that converges fast"): a frictionless
+  // packing at p / k0 = 2.5e-5 creeps towards its densest state at the pace
+  // of the pressure's inertial time d sqrt(rho / p), ~1000 steps per
+  // rearrangement at 10 kPa; at 10x the pressure that time is sqrt(10)
+  // shorter, and unloading a frictionless packing is elastic.
+  double precompression_factor = 10.0;
   double friction = 0.0;                 // inter-particle, while packing
   double unbalanced_ratio_limit = 1e-4;  // PHYSICS.md equilibrium
   double stress_tolerance = 0.005;       // relative, per wall
@@ -63,8 +74,10 @@ struct PackSettings {
   std::uint64_t check_interval = 200;    // steps between equilibrium checks
 };
 
-// The settings as the compression that does the work sees them.
+// The settings as the compression of each stage sees them: the final one
+// at the pressure, and the precompression before it (when factor > 1).
 CompressionSettings compression_settings(const PackSettings& settings);
+CompressionSettings precompression_settings(const PackSettings& settings);
 
 // What a packed specimen is, measured on the System (all SI).
 struct PackSummary {
@@ -77,7 +90,8 @@ struct PackSummary {
   double mean_wall_stress = 0.0;      // Pa, mean of the six walls
   double worst_wall_error = 0.0;      // max over walls of |s_w / target - 1|
   double mean_coordination = 0.0;     // walls included
-  std::uint64_t steps = 0;            // steps of the compression
+  std::uint64_t steps = 0;            // steps of the compression, both stages
+  std::uint64_t precompression_steps = 0;  // of which at the precompression pressure
 };
 
 // Walls at the bounding box of the spheres (each touches without overlap).
@@ -108,6 +122,7 @@ class PackProtocol final : public ResumableProtocol {
   PackProtocol(const ProtocolCheckpoint& checkpoint, const PackSettings& settings);
 
   bool advance(std::uint64_t steps) override;
+  // Finished at the pressure, or out of steps in either stage.
   bool done() const override { return compression_.finished(); }
   double fraction_done() const override;
   std::string progress_text() const override;
@@ -116,15 +131,21 @@ class PackProtocol final : public ResumableProtocol {
   ProtocolCheckpoint checkpoint() const override;
 
   // Only meaningful once done(): equilibrium reached within max_steps.
-  bool converged() const { return compression_.converged(); }
+  bool converged() const { return !precompressing() && compression_.converged(); }
+  // Still in the first stage, at precompression_factor x pressure.
+  bool precompressing() const { return stage_ == 0; }
   const dem::System& system() const { return *system_; }
   const PackSettings& settings() const { return settings_; }
   PackSummary summary() const;
 
  private:
+  void finish_precompression();
+
   PackSettings settings_;
   std::unique_ptr<dem::System> system_;
-  IsotropicCompression compression_;
+  int stage_ = 0;  // 0: precompression, 1: at the pressure
+  std::uint64_t precompression_steps_ = 0;
+  IsotropicCompression compression_;  // of the current stage
 };
 
 }  // namespace triax::protocols

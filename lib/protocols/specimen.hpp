@@ -2,6 +2,7 @@
 // A binary specimen's recipe (PHYSICS.md, Specimen) and the random,
 // overlap-free placement of its spheres in an enlarged cubic cell.
 #include <cstdint>
+#include <optional>
 
 #include "dem/particles.hpp"
 #include "dem/walls.hpp"
@@ -10,9 +11,21 @@ namespace triax::protocols {
 
 struct SpecimenSpec {
   double fines_content = 0.0;        // mass (= solid volume) fraction of fines, [0, 1)
-  double coarse_diameter = 0.216e-3; // m
-  double size_ratio = 4.0;           // coarse / fine diameter, >= 1
+  double coarse_diameter = 0.216e-3; // m, the coarse fraction's mean
+  double size_ratio = 4.0;           // coarse / fine mean diameter, >= 1
   std::int64_t coarse_count = 200;   // coarse particles (all particles when f = 0)
+  // The exact number of fines (Table 3 gives them). Absent: the count whose
+  // volume is nearest fines_content. Given with fines_content_given, the
+  // two must agree within one fine particle's mass.
+  std::optional<std::int64_t> fine_count;
+  bool fines_content_given = true;
+  // Each fraction's diameters uniform in mean (1 +- size_spread), [0, 0.5);
+  // 0: one size per fraction.
+  double size_spread = 0.0;
+  // Instead of coarse_count: the packed cell edge over the largest
+  // diameter; the counts follow from an estimate of the packed void ratio
+  // (estimated_packed_void_ratio).
+  std::optional<double> cell_over_d_max;
   std::uint64_t seed = 1;
   // Solid fraction of the enlarged cell the spheres are scattered in.
   double placement_solid_fraction = 0.25;
@@ -28,9 +41,16 @@ struct ParticleCounts {
 // Throws InputError naming the key (specimen.*) and the allowed range.
 void validate(const SpecimenSpec& spec);
 
-// N_f = round(f / (1 - f) N_c R^3): the fines count whose volume fraction
-// is nearest the target.
+// The counts: fine_count when given, else N_f = round(f / (1 - f) N_c R^3),
+// the count whose volume fraction is nearest the target (with a size spread
+// the drawn diameters decide, in place_random). N_c from cell_over_d_max
+// when that is given. fines_content is what the counts give (mean sizes).
 ParticleCounts particle_counts(const SpecimenSpec& spec);
+
+// The void ratio a frictionless pack at 10 kPa is expected to reach, used
+// only to size a cell by cell_over_d_max (a 5 % error in the cell edge is a
+// 15 % error in 1 + e): measured packs, bulk value plus a wall layer.
+double estimated_packed_void_ratio(double fines_content, double cell_over_d_max);
 
 struct PlacedSpecimen {
   dem::ParticleSet particles;  // coarse first, then fines; at rest

@@ -39,7 +39,8 @@ constexpr std::uint64_t kChunkSteps = 2000;
 // excludes them.
 const std::vector<std::string> kPlacementKeys = {
     "specimen.fines_content", "specimen.coarse_diameter_mm", "specimen.size_ratio",
-    "specimen.coarse_count",  "specimen.seed",               "specimen.placement_solid_fraction"};
+    "specimen.coarse_count",  "specimen.seed",               "specimen.placement_solid_fraction",
+    "specimen.fine_count",    "specimen.size_spread",        "specimen.cell_over_d_max"};
 
 struct PackInput {
   std::optional<protocols::SpecimenSpec> spec;  // random placement
@@ -68,11 +69,25 @@ PackInput read_pack_input(io::Config& config) {
                                                          io::Range{0, inf, false, false});
     s.size_ratio = config.get_double("specimen.size_ratio", d.size_ratio, io::Range{1, 20});
     s.coarse_count = config.get_int("specimen.coarse_count", d.coarse_count, io::Range{1, 1e8});
+    if (config.has("specimen.fine_count"))
+      s.fine_count = config.get_int("specimen.fine_count", 0, io::Range{0, 2e9});
+    s.fines_content_given = config.has("specimen.fines_content");
+    s.size_spread = config.get_double("specimen.size_spread", d.size_spread, io::Range{0, 0.5, true, false});
+    if (config.has("specimen.cell_over_d_max")) {
+      if (config.has("specimen.coarse_count"))
+        throw InputError(config.source() + " (or --set): specimen.coarse_count and specimen.cell_over_d_max are both "
+                         "given; the specimen is sized by exactly one of them, remove the other");
+      s.cell_over_d_max = config.get_double("specimen.cell_over_d_max", 0, io::Range{2, 1000});
+    }
     s.seed = static_cast<std::uint64_t>(
         config.get_int("specimen.seed", static_cast<std::int64_t>(d.seed), io::Range{0, 9007199254740992.0}));
     s.placement_solid_fraction = config.get_double("specimen.placement_solid_fraction", d.placement_solid_fraction,
                                                    io::Range{0, 0.35, false, true});
-    protocols::validate(s);  // the same ranges; only a unit overflow can fail here
+    try {
+      protocols::validate(s);  // the ranges above, and how the keys go together
+    } catch (const InputError& e) {
+      throw InputError(config.source() + " (or --set): " + e.what());
+    }
     in.spec = s;
   }
   const protocols::PackSettings d;
@@ -84,6 +99,8 @@ PackInput read_pack_input(io::Config& config) {
       config.get_double("pack.unbalanced_ratio_limit", d.unbalanced_ratio_limit, io::Range{0, 1, false, false});
   p.stress_tolerance = config.get_double("pack.stress_tolerance", d.stress_tolerance, io::Range{0, 1, false, false});
   p.servo_gain = config.get_double("pack.servo_gain", d.servo_gain, io::Range{0, 1, false, true});
+  p.precompression_factor =
+      config.get_double("pack.precompression_factor", d.precompression_factor, io::Range{1, 1000});
   p.max_steps = static_cast<std::uint64_t>(
       config.get_int("pack.max_steps", static_cast<std::int64_t>(d.max_steps), io::Range{1, 1e12}));
   return in;
@@ -187,7 +204,12 @@ int run_pack_stage(const StageOptions& options) {
   writer.write_state("/", packed, "pack", s.pressure);
   writer.set_attribute("/", "void_ratio", r.void_ratio);
   writer.set_attribute("/", "fines_content", r.fines_content);
-  if (input.spec) writer.set_attribute("/", "fines_content_target", input.spec->fines_content);
+  if (input.spec) {
+    if (input.spec->fines_content_given) writer.set_attribute("/", "fines_content_target", input.spec->fines_content);
+    writer.set_attribute("/", "size_spread", input.spec->size_spread);
+    if (input.spec->cell_over_d_max)
+      writer.set_attribute("/", "cell_size_over_d_max_target", *input.spec->cell_over_d_max);
+  }
   writer.set_attribute("/", "coarse_count", r.coarse_count);
   writer.set_attribute("/", "fine_count", r.fine_count);
   writer.set_attribute("/", "cell_size_over_d_max", r.cell_size_over_d_max);
@@ -196,6 +218,8 @@ int run_pack_stage(const StageOptions& options) {
   writer.set_attribute("/", "wall_stress_error", r.worst_wall_error);
   writer.set_attribute("/", "mean_coordination", r.mean_coordination);
   writer.set_attribute("/", "pack_steps", r.steps);
+  writer.set_attribute("/", "precompression_steps", r.precompression_steps);
+  writer.set_attribute("/", "precompression_factor", s.precompression_factor);
   writer.set_attribute("/", "timestep", system.timestep());
   writer.set_attribute("/", "density_scale", system.numerics().density_scale);
   writer.set_attribute("/", "specimen_source", input.import_csv ? "import" : "random");
@@ -212,10 +236,14 @@ int run_pack_stage(const StageOptions& options) {
               static_cast<unsigned long long>(r.steps));
   std::printf("void_ratio: %.6f\nfines_content: %.6f\ncoarse_count: %lld\nfine_count: %lld\n", r.void_ratio,
               r.fines_content, static_cast<long long>(r.coarse_count), static_cast<long long>(r.fine_count));
-  if (input.spec) std::printf("fines_content_target: %.6f\n", input.spec->fines_content);
+  if (input.spec && input.spec->fines_content_given)
+    std::printf("fines_content_target: %.6f\n", input.spec->fines_content);
+  if (input.spec && input.spec->cell_over_d_max)
+    std::printf("cell_size_over_d_max_target: %.4f\n", *input.spec->cell_over_d_max);
   std::printf("cell_size_over_d_max: %.4f\nunbalanced_ratio: %.3e\nmean_wall_stress_kpa: %.6g\n",
               r.cell_size_over_d_max, r.unbalanced_ratio, r.mean_wall_stress / 1e3);
-  std::printf("mean_coordination: %.4f\nwritten: %s\n", r.mean_coordination, options.out.c_str());
+  std::printf("mean_coordination: %.4f\nprecompression_steps: %llu\nwritten: %s\n", r.mean_coordination,
+              static_cast<unsigned long long>(r.precompression_steps), options.out.c_str());
   return 0;
 }
 

@@ -2,17 +2,19 @@
 # with Table 3's particle counts, the ten confining pressures, Table 4's
 # strain rates and no density scaling.
 #
-# Other fines contents: set specimen.fines_content and specimen.coarse_count
-# from Table 3 (N_fines = round(f / (1 - f) N_coarse R^3) then lands within
-# 0.2 % of the table's fines count):
-#   fines_content  coarse_count   fines (computed / Table 3)
-#   0.00           14169          0
-#   0.05            3775          12716 / 12699
-#   0.10            3959          28153 / 28122
-#   0.15            3378          38151 / 38111
-#   0.20            1839          29424 / 29408
-#   0.25            1466          31275 / 31260
-#   0.30            1173          32174 / 32159
+# Other fines contents: set specimen.coarse_count and specimen.fine_count
+# from Table 3 (data/table3_specimens.csv), the exact counts; the fines
+# content follows from them (4.99 % here). Table 3's counts are 15 to 41
+# fines below round(f / (1 - f) N_coarse R^3) of the nominal f, so giving
+# the nominal specimen.fines_content as well is refused.
+#   coarse_count  fine_count   fines content of the counts
+#   14169             0        0
+#    3775         12699        4.99 %
+#    3959         28122        9.99 %
+#    3378         38111       14.99 %
+#    1839         29408       19.99 %
+#    1466         31260       24.99 %
+#    1173         32159       29.99 %
 #
 # One file configures all stages; each reads its own sections (specimen and
 # pack: triax-pack; consolidate: triax-consolidate; shear: triax-shear;
@@ -28,10 +30,11 @@
 #   have up to 41489 particles (f_c = 15 %) and denser contact networks:
 #   up to 2.5x that, or more. Pack and consolidate add hours, not days.
 specimen:
-  fines_content: 0.05
   coarse_diameter_mm: 0.216
   size_ratio: 4
   coarse_count: 3775
+  fine_count: 12699
+  size_spread: 0     # the paper gives the coarse mean diameter only (README, "How close to the paper")
   seed: 1
 pack:
   pressure_kpa: 10

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Table 3 at Table 3's counts: packs every row of data/table3_specimens.csv
+# (exact coarse and fine counts, 10 kPa, frictionless, the study preset)
+# with triax-pack and writes golden/table3.csv (columns: INTERFACES.md, "The
+# distance to the paper") and, beside it, golden/table3_runs.csv with each
+# pack's wall time, threads and steps/s.
+#
+#   bash pipeline/table3.sh [--jobs N] [--threads T] [--seed S] [--spread S]
+#                           [--work DIR] [--out CSV] [--only F,F,...]
+#
+# Long (minutes to ~30 min a row on 2 cores): each pack checkpoints every 5
+# minutes into DIR (default .triax/table3) and a rerun resumes it; a row
+# whose artifact is already there is not packed again (delete it to redo).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=1 threads=2 seed=1 spread=0 work=.triax/table3 out=golden/table3.csv only=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --jobs) jobs=$2; shift 2 ;;
+    --threads) threads=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
+    --spread) spread=$2; shift 2 ;;
+    --work) work=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --only) only=$2; shift 2 ;;
+    *) echo "table3.sh: unknown option $1 (see the comment at the top)" >&2; exit 2 ;;
+  esac
+done
+bin=${TRIAX_BIN:-build/bin}
+mkdir -p "$work"
+
+pack_row() {  # f coarse fine
+  local name="f$1_s${seed}_spread${spread}"
+  local h5="$work/$name.h5"
+  [ -f "$h5" ] && return 0
+  local resume=()
+  [ -f "$work/$name.checkpoint.h5" ] && resume=(--resume)
+  "$bin/triax-pack" --config pipeline/presets/study.yaml --set "specimen.coarse_count=$2" \
+    --set "specimen.fine_count=$3" --set "specimen.seed=$seed" --set "specimen.size_spread=$spread" \
+    --threads "$threads" --checkpoint-every 300 "${resume[@]}" --out "$h5" \
+    >"$work/$name.out" 2>"$work/$name.log"
+  # Wall time over every piece (a resumed run records only its own).
+  awk '/^wall_seconds:/ {print $2}' "$work/${name}.run.yaml" >>"$work/$name.seconds"
+}
+
+# Largest first, so that side-by-side packs end together.
+rows=$(tail -n +2 data/table3_specimens.csv | sort -t, -k2,2nr)
+running=0
+while IFS=, read -r f total coarse fine e_paper; do
+  if [ -n "$only" ] && ! [[ ",$only," == *",$f,"* ]]; then continue; fi
+  pack_row "$f" "$coarse" "$fine" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then wait -n; running=$((running - 1)); fi
+done <<<"$rows"
+wait
+
+value() { awk -v k="$1:" '$1 == k {print $2}' "$2"; }
+{
+  echo "fines_content,coarse_count,fine_count,cell_over_d_max,void_ratio,void_ratio_paper,steps,seed,size_spread"
+  while IFS=, read -r f total coarse fine e_paper; do
+    o="$work/f${f}_s${seed}_spread${spread}.out"
+    [ -f "$o" ] && grep -q '^void_ratio:' "$o" || continue
+    printf '%s,%s,%s,%s,%s,%s,%s,%s,%s\n' "$(value fines_content "$o")" "$(value coarse_count "$o")" \
+      "$(value fine_count "$o")" "$(value cell_size_over_d_max "$o")" "$(value void_ratio "$o")" "$e_paper" \
+      "$(awk '/^triax-pack: packed/ {print $(NF-1)}' "$o")" "$seed" "$spread"
+  done <<<"$rows"
+} >"$out.tmp"
+mv "$out.tmp" "$out"
+runs="${out%.csv}_runs.csv"
+{
+  echo "fines_content,particles,steps,wall_seconds,threads,particle_steps_per_second"
+  while IFS=, read -r f total coarse fine e_paper; do
+    n="$work/f${f}_s${seed}_spread${spread}"
+    [ -f "$n.seconds" ] || continue
+    s=$(awk '{t += $1} END {printf "%.1f", t}' "$n.seconds")
+    st=$(awk '/^triax-pack: packed/ {print $(NF-1)}' "$n.out")
+    echo "$f,$total,$st,$s,$threads,$(awk -v n="$total" -v st="$st" -v s="$s" 'BEGIN {printf "%.3g", n * st / s}')"
+  done <<<"$rows"
+} >"$runs.tmp"
+mv "$runs.tmp" "$runs"
+echo "table3.sh: wrote $out and $runs"
