@@ -63,6 +63,7 @@ triax_test(stage_test
   stages/micro_stage_test.cpp
   stages/fit_stage_test.cpp
   stages/pack_test.cpp
+  stages/pack_specimen_test.cpp
   stages/shear_test.cpp
   stages/stage_options_test.cpp
 )

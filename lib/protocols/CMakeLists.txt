@@ -5,6 +5,7 @@ add_library(triax_protocols
   pack_protocol.cpp
   shear_protocol.cpp
   specimen.cpp
+  target_void_ratio_pack.cpp
   throughput_benchmark.cpp
 )
 target_include_directories(triax_protocols PUBLIC ${CMAKE_SOURCE_DIR}/lib)

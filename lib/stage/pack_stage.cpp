@@ -25,6 +25,7 @@
 #include "io/stop_signal.hpp"
 #include "protocols/pack_protocol.hpp"
 #include "protocols/specimen.hpp"
+#include "protocols/target_void_ratio_pack.hpp"
 
 namespace triax::stage {
 namespace {
@@ -47,6 +48,7 @@ struct PackInput {
   std::optional<std::string> import_csv;        // or spheres from a file
   double import_max_overlap = 0.01;
   protocols::PackSettings settings;
+  std::optional<protocols::TargetVoidRatio> target;  // pack.target_void_ratio: a friction search
 };
 
 PackInput read_pack_input(io::Config& config) {
@@ -95,6 +97,22 @@ PackInput read_pack_input(io::Config& config) {
   p.pressure = io::pa_per_kpa * config.get_double("pack.pressure_kpa", d.pressure / io::pa_per_kpa,
                                                   io::Range{0, inf, false, false});
   p.friction = config.get_double("pack.friction", d.friction, io::Range{0, inf, true, false});
+  if (config.has("pack.target_void_ratio")) {
+    if (config.has("pack.friction"))
+      throw InputError(config.source() + " (or --set): pack.friction is given together with pack.target_void_ratio; "
+                       "the search over the packing friction sets it, remove pack.friction");
+    const protocols::TargetVoidRatio t;
+    in.target = protocols::TargetVoidRatio{
+        config.get_double("pack.target_void_ratio", 0, io::Range{0, 10, false, false}),
+        config.get_double("pack.target_void_ratio_tolerance", t.tolerance, io::Range{0, 0.1, false, false}),
+        config.get_double("pack.target_max_friction", t.max_friction, io::Range{0, 10, false, true}),
+        static_cast<int>(config.get_int("pack.target_max_trials", t.max_trials, io::Range{2, 100}))};
+  } else {
+    for (const char* key : {"pack.target_void_ratio_tolerance", "pack.target_max_friction", "pack.target_max_trials"})
+      if (config.has(key))
+        throw InputError(config.source() + " (or --set): " + key +
+                         " is only used with pack.target_void_ratio, which is not given");
+  }
   p.unbalanced_ratio_limit =
       config.get_double("pack.unbalanced_ratio_limit", d.unbalanced_ratio_limit, io::Range{0, 1, false, false});
   p.stress_tolerance = config.get_double("pack.stress_tolerance", d.stress_tolerance, io::Range{0, 1, false, false});
@@ -140,6 +158,31 @@ dem::SystemState placed_specimen(const protocols::SpecimenSpec& spec, const dem:
   return state;
 }
 
+// exit 2 for a target outside the measured range, 1 for a search that ran
+// out of trials; nothing is written either way.
+void refuse_unfound_target(const protocols::TargetVoidRatioPack& search, const std::string& out) {
+  if (search.found()) return;
+  std::ostringstream m;
+  m.precision(4);
+  const auto& trials = search.trials();
+  const protocols::TargetVoidRatio& t = search.target();
+  if (search.unreachable() || trials.size() < 2) {
+    m << "pack.target_void_ratio = " << t.void_ratio << " is outside the reachable range, measured on this specimen: ["
+      << trials.front().void_ratio << " (frictionless, the densest), ";
+    if (trials.size() >= 2)
+      m << trials[1].void_ratio << " (pack.target_max_friction = " << t.max_friction << ", the loosest)]";
+    else
+      m << "looser with friction]: nothing denser than the frictionless pack";
+    m << ". Nothing was written to " << out;
+    throw InputError(m.str());
+  }
+  m << "pack.target_void_ratio = " << t.void_ratio << " not reached within " << trials.size()
+    << " packs (pack.target_max_trials); the trials (friction: void ratio):";
+  for (const protocols::PackTrial& trial : trials) m << " " << trial.friction << ": " << trial.void_ratio << ";";
+  m << " raise pack.target_void_ratio_tolerance or pack.target_max_trials. Nothing was written to " << out;
+  throw std::runtime_error(m.str());
+}
+
 }  // namespace
 
 int run_pack_stage(const StageOptions& options) {
@@ -160,17 +203,28 @@ int run_pack_stage(const StageOptions& options) {
   const io::Provenance provenance = io::make_provenance(kProgram, config, input_paths);
   const std::string checkpoint_path = io::checkpoint_path_for(options.out);
 
-  std::unique_ptr<protocols::PackProtocol> protocol;
-  if (options.resume) {
-    io::check_resume(checkpoint_path, provenance);
-    protocol = std::make_unique<protocols::PackProtocol>(io::read_checkpoint(checkpoint_path), input.settings);
+  // A plain pack, or a search over the packing friction whose trials all
+  // start from the same specimen (rebuilt on resume: placement is a pure
+  // function of the spec, an import of the file its hash checks).
+  const auto initial_specimen = [&] {
+    return input.import_csv ? imported_specimen(*input.import_csv, input.import_max_overlap, material, numerics)
+                            : placed_specimen(*input.spec, material, numerics);
+  };
+  std::unique_ptr<protocols::PackProtocol> plain;
+  std::unique_ptr<protocols::TargetVoidRatioPack> search;
+  if (options.resume) io::check_resume(checkpoint_path, provenance);
+  if (input.target) {
+    search = options.resume ? std::make_unique<protocols::TargetVoidRatioPack>(
+                                  initial_specimen(), io::read_checkpoint(checkpoint_path), input.settings, *input.target)
+                            : std::make_unique<protocols::TargetVoidRatioPack>(initial_specimen(), input.settings,
+                                                                               *input.target);
   } else {
-    const dem::SystemState initial =
-        input.import_csv ? imported_specimen(*input.import_csv, input.import_max_overlap, material, numerics)
-                         : placed_specimen(*input.spec, material, numerics);
-    protocol = std::make_unique<protocols::PackProtocol>(initial, input.settings);
+    plain = options.resume
+                ? std::make_unique<protocols::PackProtocol>(io::read_checkpoint(checkpoint_path), input.settings)
+                : std::make_unique<protocols::PackProtocol>(initial_specimen(), input.settings);
   }
-  const std::uint64_t first_step = protocol->steps_taken();
+  protocols::ResumableProtocol& protocol = search ? static_cast<protocols::ResumableProtocol&>(*search) : *plain;
+  const std::uint64_t first_step = protocol.steps_taken();
 
   io::install_stop_handlers();
   io::ProgressLine progress(kProgram, 5.0, !options.quiet);
@@ -179,15 +233,16 @@ int run_pack_stage(const StageOptions& options) {
   loop.checkpoint_interval_seconds = options.checkpoint_seconds;
   loop.chunk_steps = kChunkSteps;
   loop.provenance = provenance;
-  if (io::run_resumable(*protocol, loop, progress) == io::RunOutcome::stopped) {
+  if (io::run_resumable(protocol, loop, progress) == io::RunOutcome::stopped) {
     std::printf("%s: stopped at step %llu; the checkpoint is %s: rerun with --resume to continue\n", kProgram,
-                static_cast<unsigned long long>(protocol->steps_taken()), checkpoint_path.c_str());
+                static_cast<unsigned long long>(protocol.steps_taken()), checkpoint_path.c_str());
     return 3;
   }
 
-  const protocols::PackSettings& s = input.settings;
-  const protocols::PackSummary r = protocol->summary();
-  if (!protocol->converged()) {
+  const protocols::PackProtocol& pack = search ? search->last_trial() : *plain;
+  const protocols::PackSettings& s = pack.settings();
+  const protocols::PackSummary r = pack.summary();
+  if (!pack.converged()) {
     std::ostringstream m;
     m.precision(3);
     m << "no equilibrium within pack.max_steps = " << s.max_steps << " steps: unbalanced force ratio "
@@ -197,8 +252,9 @@ int run_pack_stage(const StageOptions& options) {
       << options.out;
     throw std::runtime_error(m.str());
   }
+  if (search) refuse_unfound_target(*search, options.out);
 
-  const dem::System& system = protocol->system();
+  const dem::System& system = pack.system();
   const dem::SystemState packed = system.state();
   io::ArtifactWriter writer(options.out, provenance);
   writer.write_state("/", packed, "pack", s.pressure);
@@ -220,6 +276,14 @@ int run_pack_stage(const StageOptions& options) {
   writer.set_attribute("/", "pack_steps", r.steps);
   writer.set_attribute("/", "precompression_steps", r.precompression_steps);
   writer.set_attribute("/", "precompression_factor", s.precompression_factor);
+  writer.set_attribute("/", "seed", input.spec ? static_cast<std::int64_t>(input.spec->seed) : std::int64_t{-1});
+  if (search) {
+    writer.set_attribute("/", "target_void_ratio", search->target().void_ratio);
+    std::vector<std::vector<double>> rows;
+    for (const protocols::PackTrial& t : search->trials())
+      rows.push_back({t.friction, t.void_ratio, static_cast<double>(t.steps)});
+    writer.write_table("/void_ratio_search", {"friction", "void_ratio", "steps"}, rows, {"1", "1", "1"});
+  }
   writer.set_attribute("/", "timestep", system.timestep());
   writer.set_attribute("/", "density_scale", system.numerics().density_scale);
   writer.set_attribute("/", "specimen_source", input.import_csv ? "import" : "random");
@@ -229,7 +293,7 @@ int run_pack_stage(const StageOptions& options) {
   writer.commit();
   io::remove_checkpoint(checkpoint_path);
 
-  write_stage_run_record(options, threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), protocol->steps_taken() - first_step, *protocol, system);
+  write_stage_run_record(options, threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), protocol.steps_taken() - first_step, protocol, system);
 
   std::printf("%s: packed %lld coarse + %lld fine particles at %.4g kPa in %llu steps\n", kProgram,
               static_cast<long long>(r.coarse_count), static_cast<long long>(r.fine_count), s.pressure / 1e3,
