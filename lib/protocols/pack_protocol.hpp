@@ -34,16 +34,16 @@
 // (the other numbers, the check interval of 200 steps and the wall speed
 // cap of 1e-3 r_min per step, are CompressionSettings' defaults).
 //
-// Measured (frictionless, 10 kPa, default limits, one seed each unless
-// noted): 200 equal spheres 73k-360k steps (3 seeds), 500 equal spheres
-// 156k-373k steps at gains 0.2-1 (2 seeds; 375k-581k at 0.05-0.1), 2000
-// equal spheres 1.32M steps, 100 coarse + 1600 fine (f = 0.2) 397k steps.
-// The last stretch is slow: a frictionless packing at p / k0 = 2.5e-5 is
-// marginally stable and keeps rearranging in bursts (2000 spheres reached
-// 1e-3 after 0.5M steps, 1e-4 after 1.3M). Steps grow about as
-// (L / d_c)^2.5, so the study's cells (L / d_c ~ 12 to 23) need ~5e6 to 1e7
-// steps; the default max_steps leaves a factor 5 to 10 for the seed-to-seed
-// spread.
+// Measured (frictionless, 10 kPa, seed 1, one thread; README "A pack that
+// converges fast"): straight to the pressure, 1000 equal spheres took
+// ~0.71M steps to e = 0.7023, and 200 coarse + 3200 fine (f = 0.2) were
+// still creeping after 0.55M (e 0.513 at 0.3M, 0.491 at 0.55M): a
+// frictionless packing at p / k0 = 2.5e-5 keeps rearranging, each event at
+// the pace of d sqrt(rho / p) ~ 1000 steps, so the state at which the
+// unbalanced ratio first dips below its limit is a point on a slow creep.
+// With the precompression at 10x: 156k steps, e = 0.7017 (equal spheres),
+// and 260k steps, e = 0.4650 (binary: far nearer the densest state). At
+// 100x the overlaps (1e-2 d) densify the equal spheres by 0.012: too far.
 #include <cstdint>
 #include <memory>
 #include <optional>

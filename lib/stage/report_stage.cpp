@@ -33,17 +33,48 @@ struct ReportPaths {
   bool artifact_inside = false;
 };
 
+// What the report writes in its folder, and nothing else: a folder holding
+// only these (report.html among them), or nothing, is an earlier report that
+// may be replaced whole; any other folder is the user's and is refused.
+bool is_replaceable_report_folder(const fs::path& folder) {
+  bool has_page = false;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    if (name == "report.html") has_page = true;
+    if (name == "figures" && e.is_directory()) {
+      for (const fs::directory_entry& f : fs::directory_iterator(e.path())) {
+        const std::string ext = f.path().extension().string();
+        if (!f.is_regular_file() || (ext != ".svg" && ext != ".png" && ext != ".gp")) return false;
+      }
+    } else if (!e.is_regular_file() || (name != "report.html" && name != "report.md" && name != "report.h5")) {
+      return false;
+    }
+  }
+  return has_page || fs::is_empty(folder);
+}
+
+void refuse_foreign_folder(const fs::path& folder, const std::string& out) {
+  if (!fs::exists(folder)) return;
+  if (!fs::is_directory(folder)) throw InputError("--out " + out + ": " + folder.string() + " exists and is not a folder");
+  if (!is_replaceable_report_folder(folder))
+    throw InputError("--out " + out + ": the folder " + folder.string() +
+                     " exists and is not an earlier triax report (it holds files the report does not write); "
+                     "the report replaces its folder whole, so give a new or empty folder, or an earlier report's");
+}
+
 ReportPaths report_paths(const std::string& out) {
   if (out.empty()) throw InputError("--out: give the report's folder (or NAME.h5: NAME/ is written beside it)");
-  const fs::path path(out);
+  fs::path path(out);
+  while (path.has_parent_path() && path.filename().empty()) path = path.parent_path();  // "report/" is "report"
   if (path.extension() == ".h5") {
     io::check_output_path(out, "the report's numbers (HDF5)");
-    return {fs::path(io::sibling_path(out, "")), path, false};
+    const fs::path folder(io::sibling_path(out, ""));
+    refuse_foreign_folder(folder, out);
+    return {folder, path, false};
   }
   const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   if (!fs::is_directory(parent)) throw InputError("--out " + out + ": the folder " + parent.string() + " does not exist");
-  if (fs::exists(path) && !fs::is_directory(path))
-    throw InputError("--out " + out + ": exists and is not a folder");
+  refuse_foreign_folder(path, out);
   return {path, path / "report.h5", true};
 }
 

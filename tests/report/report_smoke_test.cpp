@@ -193,5 +193,33 @@ TEST_F(ReportOnSmoke, BadInputIsRefusedAndTheOldReportStays) {
   EXPECT_TRUE(fs::is_empty(dir_ / "t" / "figures"));
 }
 
+// A folder that is not an earlier report is the user's: refused (exit 2)
+// before any work and left as it was, in both --out forms; an earlier report
+// is replaced, and a trailing slash names the same folder (issue 16, 1 and 5).
+TEST_F(ReportOnSmoke, AUsersFolderIsNeverReplacedAndATrailingSlashWorks) {
+  const std::vector<std::string> inputs = smoke_artifacts();
+  fs::create_directories(dir_ / "proj" / "src");
+  { std::ofstream(dir_ / "proj" / "thesis.tex") << "x\n"; }
+  EXPECT_EQ(run_report(inputs, dir_ / "proj", " --set report.figures=false"), 2);
+  EXPECT_NE(text_of(dir_ / "stderr.txt").find("not an earlier triax report"), std::string::npos)
+      << text_of(dir_ / "stderr.txt");
+  EXPECT_EQ(run_report(inputs, dir_ / "proj.h5", " --set report.figures=false"), 2);
+  EXPECT_EQ(text_of(dir_ / "proj" / "thesis.tex"), "x\n");
+  EXPECT_TRUE(fs::is_directory(dir_ / "proj" / "src"));
+  EXPECT_FALSE(fs::exists(dir_ / "proj.h5"));
+  // "r/" twice: new, then an earlier report replaced.
+  // (run_report would put its stderr.txt inside "r/": the command by hand)
+  std::string command = std::string(TRIAX_REPORT_PROGRAM) + " --quiet --set report.figures=false --out '" +
+                        (dir_ / "r").string() + "/'";
+  for (const std::string& in : inputs) command += " --in '" + in + "'";
+  command += " >/dev/null 2>" + (dir_ / "stderr.txt").string();
+  for (int run = 0; run < 2; ++run) {
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text_of(dir_ / "stderr.txt");
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "r" / "report.html"));
+  EXPECT_FALSE(fs::exists(dir_ / "r" / "r"));
+}
+
 }  // namespace
 }  // namespace triax::report
