@@ -13,6 +13,15 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 file(READ ${TRIAX_DATA_DIR}/table3_specimens.csv TRIAX_TABLE3_CSV)
 file(READ ${TRIAX_DATA_DIR}/eq10_published_fit.yaml TRIAX_EQ10_YAML)
 file(READ ${TRIAX_DATA_DIR}/published_quotes.csv TRIAX_QUOTES_CSV)
+# Table 3 packed by triax at its counts (pipeline/table3.sh), shown beside
+# the paper's e0; a header alone while no row has been packed.
+set(TRIAX_TABLE3_MEASURED ${CMAKE_SOURCE_DIR}/golden/table3.csv)
+if(EXISTS ${TRIAX_TABLE3_MEASURED})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIAX_TABLE3_MEASURED})
+  file(READ ${TRIAX_TABLE3_MEASURED} TRIAX_TABLE3_MEASURED_CSV)
+else()
+  set(TRIAX_TABLE3_MEASURED_CSV "fines_content,coarse_count,fine_count,cell_over_d_max,void_ratio,void_ratio_paper,steps,seed,size_spread\n")
+endif()
 configure_file(published_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/published_data.cpp @ONLY)
 
 add_library(triax_report STATIC

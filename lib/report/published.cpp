@@ -16,6 +16,7 @@ namespace triax::report {
 extern const char* const kTable3Csv;
 extern const char* const kEq10Yaml;
 extern const char* const kQuotesCsv;
+extern const char* const kTable3MeasuredCsv;
 
 namespace {
 
@@ -71,6 +72,27 @@ std::vector<Table3Row> parse_table3(const std::string& csv, const std::string& o
   return table;
 }
 
+std::vector<Table3Measured> parse_table3_measured(const std::string& csv, const std::string& origin) {
+  const std::vector<std::string> columns = {"fines_content", "coarse_count",     "fine_count", "cell_over_d_max",
+                                            "void_ratio",    "void_ratio_paper", "steps",      "seed",
+                                            "size_spread"};
+  std::vector<Table3Measured> table;
+  for (const auto& row : csv_rows(csv, origin, columns)) {
+    Table3Measured r;
+    r.fines_content = number(row, 0, origin, columns);
+    r.coarse = static_cast<long>(number(row, 1, origin, columns));
+    r.fine = static_cast<long>(number(row, 2, origin, columns));
+    r.cell_over_d_max = number(row, 3, origin, columns);
+    r.void_ratio = number(row, 4, origin, columns);
+    r.void_ratio_paper = number(row, 5, origin, columns);
+    r.steps = static_cast<long>(number(row, 6, origin, columns));
+    r.seed = static_cast<long>(number(row, 7, origin, columns));
+    r.size_spread = number(row, 8, origin, columns);
+    table.push_back(r);
+  }
+  return table;
+}
+
 Eq10Published parse_eq10(const std::string& yaml, const std::string& origin) {
   YAML::Node root;
   try {
@@ -119,6 +141,7 @@ const Published& published() {
       p.table3 = parse_table3(kTable3Csv, "data/table3_specimens.csv");
       p.eq10 = parse_eq10(kEq10Yaml, "data/eq10_published_fit.yaml");
       p.quotes = parse_quotes(kQuotesCsv, "data/published_quotes.csv");
+      p.table3_measured = parse_table3_measured(kTable3MeasuredCsv, "golden/table3.csv");
       p.origin = "data/ (compiled into triax-report)";
       return p;
     } catch (const InputError& e) {

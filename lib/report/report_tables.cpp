@@ -81,11 +81,13 @@ const ShearRun* shear_near(const StudyInputs& study, double fines, double pressu
 TextTable specimens_table(const StudyInputs& study, const Published& published, double tolerance,
                           std::vector<ComparedValue>& compared) {
   TextTable t{"Specimens beside Table 3",
-              {"f_c", "coarse (run)", "coarse (paper)", "fine (run)", "fine (paper)", "e0 (run)", "at", "e0 (paper, 10 kPa)"},
+              {"f_c", "coarse (run)", "coarse (paper)", "fine (run)", "fine (paper)", "e0 (run)", "at", "e0 (paper, 10 kPa)",
+               "e0 (triax at the paper's counts)", "L / d_max there"},
               {},
               "Particle counts from each consolidation's first state (or the pack); e0 is the void ratio of the "
               "state nearest 10 kPa. The paper's specimens hold 14,000-41,000 particles; smaller cells give "
-              "other void ratios."};
+              "other void ratios. The last two columns are triax's packs of the paper's own specimens at 10 kPa "
+              "(golden/table3.csv, compiled in; pipeline/table3.sh makes it)."};
   for (const Table3Row& row : published.table3) {
     const ConsolidationRun* c = consolidation_at(study, row.fines_content, tolerance);
     const AtPressure e0 = initial_void_ratio(study, row.fines_content, tolerance);
@@ -100,9 +102,15 @@ TextTable specimens_table(const StudyInputs& study, const Published& published, 
           fine = std::to_string(p.fine) + " [" + std::to_string(p.input) + "]";
         }
     }
+    std::string measured = kNone, cell = kNone;
+    for (const Table3Measured& m : published.table3_measured)
+      if (m.coarse == row.coarse && m.fine == row.fine) {
+        measured = number(m.void_ratio, 3);
+        cell = number(m.cell_over_d_max, 3);
+      }
     t.rows.push_back({percent(row.fines_content), coarse, std::to_string(row.coarse), fine, std::to_string(row.fine),
                       cited(e0.value, e0.input), std::isnan(e0.pressure) ? kNone : number(e0.pressure / kPa) + " kPa",
-                      number(row.initial_void_ratio, 3)});
+                      number(row.initial_void_ratio, 3), measured, cell});
     compared.push_back({"initial_void_ratio", row.fines_content, 10, row.initial_void_ratio, e0.value, e0.input});
   }
   return t;

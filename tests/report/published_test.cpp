@@ -49,5 +49,27 @@ TEST(Published, ParseErrorsNameFileAndLine) {
   EXPECT_EQ(q[0].relation, Quote::Relation::at_least);
 }
 
+// golden/table3.csv (triax's packs at Table 3's counts): its columns, and
+// each compiled-in row is one of Table 3's specimens with the paper's e0.
+TEST(Published, MeasuredTable3ParsesAndMatchesThePapersSpecimens) {
+  const std::string header =
+      "fines_content,coarse_count,fine_count,cell_over_d_max,void_ratio,void_ratio_paper,steps,seed,size_spread\n";
+  const auto rows = parse_table3_measured(header + "0.049937,3775,12699,14.9,0.58,0.573,310000,1,0\n", "t.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].fine, 12699);
+  EXPECT_DOUBLE_EQ(rows[0].void_ratio, 0.58);
+  EXPECT_EQ(rows[0].steps, 310000);
+  EXPECT_THROW(parse_table3_measured("fines_content,coarse_count\n", "t.csv"), InputError);
+  for (const Table3Measured& m : published().table3_measured) {
+    bool found = false;
+    for (const Table3Row& r : published().table3)
+      if (r.coarse == m.coarse && r.fine == m.fine) {
+        found = true;
+        EXPECT_EQ(m.void_ratio_paper, r.initial_void_ratio);
+      }
+    EXPECT_TRUE(found) << m.coarse << " + " << m.fine;
+  }
+}
+
 }  // namespace
 }  // namespace triax::report
