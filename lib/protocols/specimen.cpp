@@ -173,8 +173,9 @@ SpecimenRadii draw_radii(const SpecimenSpec& s, const ParticleCounts& counts) {
   const auto draw = [&](double mean) { return mean * (1.0 + s.size_spread * (2.0 * uniform(rng) - 1.0)); };
   double coarse_volume = 0.0;
   for (std::int64_t k = 0; k < counts.coarse; ++k) {
-    out.coarse.push_back(draw(rc));
-    coarse_volume += std::pow(out.coarse.back(), 3);
+    const double r = draw(rc);
+    out.coarse.push_back(r);
+    coarse_volume += r * r * r;
   }
   if (s.fine_count) {
     for (std::int64_t k = 0; k < *s.fine_count; ++k) out.fine.push_back(draw(rf));
@@ -215,7 +216,8 @@ PlacedSpecimen place_random(const SpecimenSpec& s) {
   const double side = std::cbrt(solid / s.placement_solid_fraction);
   out.walls = dem::make_box_walls(dem::Vec3::Zero(), dem::Vec3::Constant(side));
 
-  const double r_max = radii.coarse.empty() ? 0.5 * s.coarse_diameter : radii.coarse.front();
+  // Sorted largest first; at size ratio 1 with a spread a fine can be the largest.
+  const double r_max = std::max(radii.coarse.front(), radii.fine.empty() ? 0.0 : radii.fine.front());
   std::mt19937_64 rng(s.seed);
   PlacementGrid grid(2 * r_max, static_cast<int>(side / (2 * r_max)) + 1);
   const auto place = [&](const std::vector<double>& fraction_radii, dem::Fraction fraction) {

@@ -6,12 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "io/hdf5.hpp"
 #include "io/program.hpp"
 #include "io/state_file.hpp"
+#include "io/stop_signal.hpp"
 #include "protocols/specimen.hpp"
 #include "stage/pack_stage.hpp"
 
@@ -162,6 +165,35 @@ TEST(PackSpecimen, TargetVoidRatioIsReachedWithinTheTolerance) {
   EXPECT_GT(root_double(out, "friction"), 0.0);
   EXPECT_EQ(root_double(out, "target_void_ratio"), 1.03);
   EXPECT_GE(io::read_state(out).particles.size(), 60u);
+}
+
+// The search resumes exactly: stopped after every chunk of steps (as SIGINT
+// would), across trials, it ends in the uninterrupted run's bytes.
+TEST(PackSpecimen, TargetSearchResumedAfterEveryChunkEqualsUninterrupted) {
+  const std::string whole = out_in("target_whole"), pieces = out_in("target_pieces");
+  const std::vector<std::string> sets = {"specimen.coarse_count=60", "pack.target_void_ratio=1.03"};
+  ASSERT_EQ(pack(whole, sets).status, 0);
+  StageOptions o;
+  o.out = pieces;
+  o.sets = sets;
+  o.sets.push_back("pack.unbalanced_ratio_limit=1e-3");
+  o.threads = 1;
+  o.quiet = true;
+  o.checkpoint_seconds = 0;
+  int status = 3, runs = 0;
+  for (; status == 3 && runs < 1000; ++runs) {
+    io::request_stop();
+    ::testing::internal::CaptureStdout();
+    status = io::run_program("triax-pack", [&] { return run_pack_stage(o); });
+    ::testing::internal::GetCapturedStdout();
+    io::clear_stop_request();
+    o.resume = true;
+  }
+  ASSERT_EQ(status, 0);
+  EXPECT_GT(runs, 20);  // many pieces, so trials were cut
+  std::ifstream a(whole, std::ios::binary), b(pieces, std::ios::binary);
+  const std::string bytes_a{std::istreambuf_iterator<char>(a), {}}, bytes_b{std::istreambuf_iterator<char>(b), {}};
+  EXPECT_TRUE(bytes_a == bytes_b) << "resumed search differs from the uninterrupted one";
 }
 
 TEST(PackSpecimen, UnreachableTargetsAreRefusedWithTheMeasuredRange) {
