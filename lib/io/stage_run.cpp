@@ -1,10 +1,13 @@
 #include "io/stage_run.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 #include <xxhash.h>
 #include <yaml-cpp/emitter.h>
 #include <yaml-cpp/emittermanip.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -102,13 +105,42 @@ void check_resume(const std::string& checkpoint_path, const Provenance& now) {
                      "); delete it or rerun without --resume");
 }
 
-void check_output_path(const std::string& out, const std::string& what) {
+void check_output_path(const std::string& out, const std::string& what, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
   if (out.empty()) throw InputError("--out is required: " + what);
-  const std::filesystem::path parent = std::filesystem::absolute(out).parent_path();
+  const fs::path parent = fs::absolute(out).parent_path();
   std::error_code error;
-  if (!std::filesystem::is_directory(parent, error))
+  if (!fs::is_directory(parent, error))
     throw InputError("--out = " + out + ": the directory " + parent.string() + " does not exist");
-  if (std::filesystem::is_directory(out, error)) throw InputError("--out = " + out + " is a directory");
+  if (fs::is_directory(out, error)) throw InputError("--out = " + out + " is a directory");
+  for (const std::string& in : inputs)
+    if (fs::exists(out, error) && fs::equivalent(out, in, error))
+      throw InputError("--out = " + out + " is the input --in " + in +
+                       ": the result would overwrite it; write " + what + " to another file");
+  // The very call the commit will make, now: create a file beside --out.
+  // (appended piece by piece: GCC 12 warns falsely on "." + string)
+  std::string probe_name(1, '.');
+  probe_name += fs::path(out).filename().string();
+  probe_name += ".probe-";
+  probe_name += std::to_string(::getpid());
+  const std::string probe = (parent / probe_name).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0)
+    throw InputError("--out = " + out + ": cannot write in the directory " + parent.string() + " (" +
+                     std::strerror(errno) + "); nothing was run");
+  ::close(fd);
+  fs::remove(probe, error);
+}
+
+void refuse_forgotten_checkpoint(const std::string& checkpoint_path, bool resume, bool fresh) {
+  if (resume && fresh) throw InputError("--resume and --fresh exclude each other: continue the run, or start over");
+  std::error_code error;
+  if (resume || !std::filesystem::exists(checkpoint_path, error)) return;
+  if (!fresh)
+    throw InputError(checkpoint_path + " holds an interrupted run of this output: rerun with --resume to continue "
+                     "it, or with --fresh to discard it and start over (nothing was changed)");
+  std::filesystem::remove(checkpoint_path, error);
+  if (error) throw std::runtime_error(checkpoint_path + ": cannot remove it (--fresh): " + error.message());
 }
 
 void remove_checkpoint(const std::string& checkpoint_path) {

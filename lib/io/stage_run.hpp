@@ -48,16 +48,26 @@ struct RunFacts {
 // temporary name and a rename. Never hashed: it differs on every run.
 void write_run_record(const std::string& out_path, const RunFacts& facts);
 
-// InputError unless the checkpoint was made by the same program with the
-// same parameters and inputs as `now` (the program version may differ: a
-// rebuild may resume). Also InputError if it is missing or unreadable.
-// Refuse an --out whose directory does not exist, or that is a directory:
+// Refuse (InputError) an --out whose directory does not exist, is not
+// writable (a probe file is created and removed beside it), or that is a
+// directory, or that is one of the `inputs` (the same file by identity, not
+// by spelling: the input would be overwritten). Call before the first step:
 // fail before hours of stepping, not after. `what` says what the file holds.
-void check_output_path(const std::string& out, const std::string& what);
+void check_output_path(const std::string& out, const std::string& what,
+                       const std::vector<std::string>& inputs = {});
 
 // Remove a finished run's checkpoint (absent is fine); call after commit().
 void remove_checkpoint(const std::string& checkpoint_path);
 
+// InputError unless the checkpoint was made by the same program with the
+// same parameters and inputs as `now` (the program version may differ: a
+// rebuild may resume). Also InputError if it is missing or unreadable.
 void check_resume(const std::string& checkpoint_path, const Provenance& now);
+
+// A fresh run (no --resume) never silently discards an interrupted run's
+// checkpoint: InputError naming --resume and --fresh when one is there,
+// unless `fresh` (--fresh), which removes it. --resume with --fresh is
+// refused too.
+void refuse_forgotten_checkpoint(const std::string& checkpoint_path, bool resume, bool fresh);
 
 }  // namespace triax::io

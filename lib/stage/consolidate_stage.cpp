@@ -90,7 +90,7 @@ int run_consolidate_stage(const StageOptions& options) {
   if (options.inputs.size() != 1)
     throw InputError("--in: " + std::string(kProgram) + " reads exactly one specimen state, got " +
                      std::to_string(options.inputs.size()));
-  io::check_output_path(options.out, "the consolidation's HDF5 file");
+  io::check_output_path(options.out, "the consolidation's HDF5 file", options.inputs);
   const std::string& in_path = options.inputs.front();
 
   dem::Material material = io::read_material(config);
@@ -114,6 +114,7 @@ int run_consolidate_stage(const StageOptions& options) {
 
   const io::Provenance provenance = io::make_provenance(kProgram, config, {in_path});
   const std::string checkpoint_path = io::checkpoint_path_for(options.out);
+  io::refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
   std::unique_ptr<protocols::ConsolidationProtocol> protocol;
   if (options.resume) {
     io::check_resume(checkpoint_path, provenance);

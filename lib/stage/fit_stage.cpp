@@ -37,7 +37,7 @@ int run_fit_stage(const StageOptions& options) {
   config.require_all_used(other_sections({"fit"}, /*reads_engine=*/false));
   if (options.inputs.empty())
     throw InputError("--in: triax-fit needs at least one input (shear artifacts or CSVs of peaks)");
-  io::check_output_path(options.out, "the fitted criteria (HDF5)");
+  io::check_output_path(options.out, "the fitted criteria (HDF5)", options.inputs);
 
   std::vector<fit::Peak> peaks;
   for (std::size_t k = 0; k < options.inputs.size(); ++k) {

@@ -208,7 +208,7 @@ int run_micro_stage(const StageOptions& options) {
   (void)io::use_threads(options.threads);  // the analysis is serial; validated like every stage's
   io::Config config = io::load_config(options.config_path, options.sets);
   if (options.inputs.empty()) throw InputError("--in: triax-micro needs at least one state, consolidation or shear artifact");
-  io::check_output_path(options.out, "the micro-analysis artifact");
+  io::check_output_path(options.out, "the micro-analysis artifact", options.inputs);
   analysis::RattlerRule rule;
   rule.min_contacts = static_cast<int>(config.get_int("micro.rattler_min_contacts", 4, io::Range{0, 64, true, true}));
   rule.iterative = config.get_bool("micro.rattler_iterative", false);

@@ -190,7 +190,7 @@ int run_pack_stage(const StageOptions& options) {
   const int threads = io::use_threads(options.threads);
   if (!options.inputs.empty())
     throw InputError("--in is not used by triax-pack: to start from given spheres set specimen.import_csv");
-  io::check_output_path(options.out, "the packed specimen's HDF5 file");
+  io::check_output_path(options.out, "the packed specimen's HDF5 file", options.inputs);
 
   io::Config config = io::load_config(options.config_path, options.sets);
   const PackInput input = read_pack_input(config);
@@ -202,6 +202,7 @@ int run_pack_stage(const StageOptions& options) {
   if (input.import_csv) input_paths.push_back(*input.import_csv);
   const io::Provenance provenance = io::make_provenance(kProgram, config, input_paths);
   const std::string checkpoint_path = io::checkpoint_path_for(options.out);
+  io::refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
 
   // A plain pack, or a search over the packing friction whose trials all
   // start from the same specimen (rebuilt on resume: placement is a pure

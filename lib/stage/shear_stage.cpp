@@ -110,7 +110,7 @@ int run_shear_stage(const StageOptions& options) {
   if (options.inputs.size() != 1)
     throw InputError("--in: triax-shear takes exactly one input (a consolidation artifact or a state file), got " +
                      std::to_string(options.inputs.size()));
-  if (options.out.empty()) throw InputError("--out: an output path is required");
+  io::check_output_path(options.out, "the shear test's HDF5 file", options.inputs);
   const std::string& input = options.inputs.front();
 
   // Keys (SI from here on).
@@ -175,6 +175,7 @@ int run_shear_stage(const StageOptions& options) {
 
   const io::Provenance provenance = io::make_provenance(kProgram, config, {input});
   const std::string checkpoint_path = io::checkpoint_path_for(options.out);
+  io::refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
   io::install_stop_handlers();
 
   std::unique_ptr<protocols::ShearProtocol> shear;

@@ -19,6 +19,7 @@ struct StageOptions {
   std::string out;                         // --out FILE
   int threads = 0;                         // --threads N, 0 = all cores
   bool resume = false;                     // --resume: continue from OUT.checkpoint.h5
+  bool fresh = false;                      // --fresh: discard OUT.checkpoint.h5 and start over
   double checkpoint_seconds = 600;         // --checkpoint-every SECONDS (wall clock)
   bool quiet = false;                      // --quiet: no progress lines
 };

@@ -18,6 +18,7 @@ inline void add_stage_options(CLI::App& app, StageOptions& o, const std::string&
   app.add_option("--threads", o.threads, "OpenMP threads, 0 = all cores")->check(CLI::Range(0, 4096));
   if (resumable) {
     app.add_flag("--resume", o.resume, "continue from OUT.checkpoint.h5 of an interrupted run");
+    app.add_flag("--fresh", o.fresh, "discard OUT.checkpoint.h5 of an interrupted run and start over");
     app.add_option("--checkpoint-every", o.checkpoint_seconds, "seconds of wall clock between checkpoints")
         ->check(CLI::Range(0.0, 1e9));
   }
