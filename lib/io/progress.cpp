@@ -57,6 +57,9 @@ void ProgressLine::print(double fraction, std::uint64_t steps, std::uint64_t par
     std::snprintf(line, sizeof line, "%s: %s | %llu steps | %.3g steps/s | %.3g particle-steps/s | %s", program_.c_str(),
                   reached.c_str(), static_cast<unsigned long long>(steps), rate, rate * static_cast<double>(particles),
                   format_duration(elapsed).c_str());
+  else if (std::isnan(fraction))  // no honest estimate of the time left: show the work done
+    std::snprintf(line, sizeof line, "%s: %s | %.3g steps/s | %s so far", program_.c_str(), reached.c_str(), rate,
+                  format_duration(elapsed).c_str());
   else
     std::snprintf(line, sizeof line, "%s: %s | %.1f %% | %.3g steps/s | %s left", program_.c_str(), reached.c_str(),
                   100.0 * fraction, rate, format_duration(left).c_str());

@@ -12,7 +12,8 @@ class ProgressLine {
  public:
   // enabled = false prints nothing at all (--quiet).
   explicit ProgressLine(std::string program, double log_interval_seconds = 5.0, bool enabled = true);
-  // fraction: share of the work done (0..1); steps: steps taken so far.
+  // fraction: share of the work done (0..1; NaN: unknown, no time left is
+  // shown); steps: steps taken so far.
   void update(double fraction, std::uint64_t steps, std::uint64_t particles, const std::string& reached);
   // A last line with the totals.
   void finish(std::uint64_t steps, std::uint64_t particles, const std::string& reached);

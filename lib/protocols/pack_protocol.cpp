@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -155,19 +156,11 @@ bool PackProtocol::advance(std::uint64_t steps) {
 }
 
 double PackProtocol::fraction_done() const {
-  if (done()) return 1.0;
-  const CompressionProgress& p = compression_.last();
-  if (p.steps == 0) return 0.0;
-  // Rough: per stage, half for reaching its pressure, half for the
-  // unbalanced force ratio falling (on a log scale) from 1 to its limit;
-  // the precompression counts for 0.4 of the whole (measured: about half
-  // the steps), the final stage for the rest.
-  const double stress = std::clamp(1.0 - p.worst_wall_error, 0.0, 1.0);
-  const double limit = compression_.settings().unbalanced_limit;
-  const double ratio = p.unbalanced_ratio > 0 ? std::log(std::min(p.unbalanced_ratio, 1.0)) / std::log(limit) : 1.0;
-  const double stage_done = 0.5 * stress + 0.5 * std::clamp(ratio, 0.0, 1.0);
-  if (settings_.precompression_factor <= 1.0) return stage_done;
-  return precompressing() ? 0.4 * stage_done : 0.4 + 0.6 * stage_done;
+  // No estimate: the unbalanced ratio of a frictionless pack falls in
+  // bursts and plateaus (README, "A pack that converges fast"), so any time
+  // left would be wrong by orders of magnitude. The progress text shows
+  // the ratio against its limit instead.
+  return done() ? 1.0 : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string PackProtocol::progress_text() const {

@@ -33,8 +33,9 @@ class ResumableProtocol {
   virtual bool advance(std::uint64_t steps) = 0;
   virtual bool done() const = 0;
   // For progress: the share of the work done (0..1, may be a rough
-  // estimate), what has been reached ("axial strain 5.20 %"), steps and
-  // particle count for steps/s.
+  // estimate; NaN where none is honest, e.g. a search for equilibrium whose
+  // unbalanced ratio falls in bursts), what has been reached ("axial strain
+  // 5.20 %"), steps and particle count for steps/s.
   virtual double fraction_done() const = 0;
   virtual std::string progress_text() const = 0;
   virtual std::uint64_t steps_taken() const = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -138,10 +139,7 @@ std::uint64_t TargetVoidRatioPack::steps_taken() const {
 }
 
 double TargetVoidRatioPack::fraction_done() const {
-  if (finished_) return 1.0;
-  // Rough: most searches take 4 to 6 trials.
-  const double trials = static_cast<double>(trials_.size()) + trial_->fraction_done();
-  return std::min(0.95, trials / 6.0);
+  return finished_ ? 1.0 : std::numeric_limits<double>::quiet_NaN();  // as each trial's: no honest estimate
 }
 
 std::string TargetVoidRatioPack::progress_text() const {
