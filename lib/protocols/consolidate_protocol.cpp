@@ -200,6 +200,9 @@ bool ConsolidationProtocol::advance(std::uint64_t steps) {
           "no equilibrium at " + kpa_text(settings_.pressures[index_]) + " (consolidate.pressures_kpa[" +
           std::to_string(index_) + "]) after " + std::to_string(compression_->steps()) +
           " steps (consolidate.max_steps_per_pressure = " + std::to_string(settings_.max_steps_per_pressure) +
+          (compression_->steps() > settings_.max_steps_per_pressure
+               ? ", rounded up to whole checks of " + std::to_string(settings_.check_interval) + " steps"
+               : std::string()) +
           "): unbalanced ratio " +
           number_text(last.unbalanced_ratio) + " (limit " + number_text(settings_.unbalanced_limit) +
           "), worst wall stress error " + number_text(100 * last.worst_wall_error) + " % (tolerance " +
@@ -223,6 +226,11 @@ std::string ConsolidationProtocol::progress_text() const {
   if (done()) return "consolidated at " + std::to_string(n) + " pressures up to " + kpa_text(settings_.pressures.back());
   char buffer[256];
   const CompressionProgress& last = compression_->last();
+  if (last.steps == 0) {  // not measured yet at this target (just started, or resumed)
+    std::snprintf(buffer, sizeof buffer, "pressure %zu/%zu: %s, starting", index_ + 1, n,
+                  kpa_text(settings_.pressures[index_]).c_str());
+    return buffer;
+  }
   std::snprintf(buffer, sizeof buffer, "pressure %zu/%zu: %s, wall stress %.4g kPa, unbalanced ratio %.2e",
                 index_ + 1, n, kpa_text(settings_.pressures[index_]).c_str(), last.mean_stress / 1e3,
                 last.unbalanced_ratio);

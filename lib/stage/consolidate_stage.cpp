@@ -156,6 +156,7 @@ int run_consolidate_stage(const StageOptions& options) {
     writer.write_state("/states/" + name, state, "consolidate", pressure);
     for (io::XdmfGrid& g : io::state_xdmf_grids(name, "/states/" + name, state)) grids.push_back(std::move(g));
   }
+  writer.set_attribute("/", "stage", "consolidate");  // as every artifact's root says what made it
   writer.set_attribute("/", "fines_content", dem::fraction_census(system.particles()).fines_content);
   writer.set_attribute("/", "friction", settings.friction);
   writer.set_attribute("/", "timestep", system.timestep());

@@ -1,5 +1,6 @@
 #include "stage/pack_stage.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -129,6 +130,13 @@ PackInput read_pack_input(io::Config& config) {
 dem::SystemState imported_specimen(const std::string& path, double max_overlap, const dem::Material& material,
                                    const dem::Numerics& numerics) {
   dem::ParticleSet particles = io::read_sphere_csv(path);
+  // A specimen is coarse grains with or without fines: its fines content
+  // (the documented range [0, 1)) needs at least one coarse sphere.
+  if (std::none_of(particles.fraction.begin(), particles.fraction.end(),
+                   [](dem::Fraction f) { return f == dem::Fraction::coarse; }))
+    throw InputError(path + ": every sphere is a fine (fraction 1 on every row): the fines content would be 1, "
+                     "outside the allowed range [0, 1) of specimen.fines_content; mark the coarse spheres with "
+                     "fraction 0 (or leave the column out)");
   const protocols::SphereOverlaps o = protocols::find_overlaps(particles, max_overlap);
   if (o.count > 0) {
     std::ostringstream m;
@@ -235,7 +243,8 @@ int run_pack_stage(const StageOptions& options) {
   loop.chunk_steps = kChunkSteps;
   loop.provenance = provenance;
   if (io::run_resumable(protocol, loop, progress) == io::RunOutcome::stopped) {
-    std::printf("%s: stopped at step %llu; the checkpoint is %s: rerun with --resume to continue\n", kProgram,
+    // On stderr, as every stage's (stdout holds results only).
+    std::fprintf(stderr, "%s: stopped at step %llu; the checkpoint is %s: rerun with --resume to continue\n", kProgram,
                 static_cast<unsigned long long>(protocol.steps_taken()), checkpoint_path.c_str());
     return 3;
   }

@@ -1,6 +1,7 @@
 // triax-consolidate: the consolidation path of a small packed specimen, its
 // states, resume and thread independence byte for byte, and bad input.
 #include "stage/consolidate_stage.hpp"
+#include "stage/fit_stage.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -286,6 +287,23 @@ TEST(ConsolidateStage, OneThreadEqualsTwoThreadsByteForByte) {
   EXPECT_EQ(bytes_of(out), bytes_of(reference_run()));
 }
 
+// The root says what made it, as every artifact's does, so that a stage
+// given the wrong artifact can name it: triax-fit on a consolidation says
+// "consolidate", not "not a triax artifact" (issue 16, item 7).
+TEST(ConsolidateStage, TheArtifactNamesItsStageAndFitSaysWhichItGot) {
+  const std::string& out = reference_run();
+  EXPECT_EQ(io::read_string_attribute(out, "/", "stage"), "consolidate");
+  StageOptions o;
+  o.inputs = {out};
+  o.out = (test_dir("fit_on_consolidation") / "fit.h5").string();
+  o.quiet = true;
+  ::testing::internal::CaptureStderr();
+  const int status = io::run_program("triax-fit", [&] { return run_fit_stage(o); });
+  const std::string errors = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(errors.find("a \"consolidate\" artifact, not a shear test"), std::string::npos) << errors;
+}
+
 TEST(ConsolidateStage, PressuresNotIncreasingAreRefused) {
   const std::string out = (test_dir("not_increasing") / "consolidation.h5").string();
   const Outcome outcome = run_stage(options_for(out, {"consolidate.pressures_kpa=[10, 50, 20]"}, loose_input()));
@@ -346,6 +364,13 @@ TEST(ConsolidateStage, FailedRunNeverClobbersAnExistingOutput) {
   EXPECT_EQ(bytes_of(out), "an earlier result\n");
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  // A limit below one check: the steps taken (a whole check) are explained.
+  const Outcome one = run_stage(
+      options_for(out, {"consolidate.pressures_kpa=[100]", "consolidate.max_steps_per_pressure=1"}, loose_input()));
+  EXPECT_EQ(one.status, 1);
+  EXPECT_NE(one.errors.find("after 200 steps (consolidate.max_steps_per_pressure = 1, rounded up to whole checks of 200"),
+            std::string::npos)
+      << one.errors;
 }
 
 }  // namespace

@@ -223,7 +223,7 @@ TEST(PackStage, ResumedRunEqualsUninterruptedByteForByte) {
   const Outcome first = run_stage(o);
   io::clear_stop_request();
   ASSERT_EQ(first.status, 3) << first.errors;
-  EXPECT_NE(first.output.find(io::checkpoint_path_for(out)), std::string::npos) << first.output;
+  EXPECT_NE(first.errors.find(io::checkpoint_path_for(out)), std::string::npos) << first.errors;  // stderr, as every stage
   ASSERT_TRUE(fs::exists(io::checkpoint_path_for(out)));
   EXPECT_FALSE(fs::exists(out));
 
@@ -391,6 +391,18 @@ TEST(PackStage, OverlappingCsvIsRefusedNamingTheFileAndTheSpheres) {
   EXPECT_EQ(outcome.status, 2);
   EXPECT_NE(outcome.errors.find(csv), std::string::npos) << outcome.errors;
   EXPECT_NE(outcome.errors.find("particles 1 and 2"), std::string::npos) << outcome.errors;
+}
+
+// An all-fines import has no coarse grain: refused at import (issue 16, 6).
+TEST(PackStage, AnAllFinesImportIsRefusedNamingTheFile) {
+  const fs::path dir = test_dir("all_fines");
+  const std::string csv = (dir / "fines.csv").string();
+  write_text(csv, "x,y,z,r,fraction\n0,0,0,1e-4,1\n3e-4,0,0,1e-4,1\n");
+  const Outcome outcome = run_stage(options_for((dir / "pack.h5").string(), {"specimen.import_csv=" + csv}));
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_NE(outcome.errors.find(csv), std::string::npos) << outcome.errors;
+  EXPECT_NE(outcome.errors.find("[0, 1)"), std::string::npos) << outcome.errors;
+  EXPECT_FALSE(fs::exists(dir / "pack.h5"));
 }
 
 TEST(PackStage, PlacementKeysConflictWithAnImport) {
