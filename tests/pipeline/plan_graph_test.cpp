@@ -31,6 +31,17 @@ TEST_F(PlanGraphTest, ARunIdTargetBringsWhatItReadsTransitively) {
             (Ids{"pack[f=0.2]", "consolidate[f=0.2]", "shear[f=0.2,p=100]"}));
 }
 
+// Numbers in a run id match by value, as where: does (issue 16, item 8):
+// f=0 is f=0.0, p=1e2 is p=100; another value or key still is unknown.
+TEST_F(PlanGraphTest, ARunIdTargetMatchesNumbersByValue) {
+  const Plan plan = smoke();
+  EXPECT_EQ(runs_for_targets(plan, {"shear[f=0,p=1e2]"}),
+            (Ids{"pack[f=0.0]", "consolidate[f=0.0]", "shear[f=0.0,p=100]"}));
+  EXPECT_EQ(runs_for_targets(plan, {"micro[f=0.00]"}).back(), "micro[f=0.0]");
+  EXPECT_TRUE(contains(testing::error_of([&] { runs_for_targets(plan, {"shear[f=0.1,p=100]"}); }), "unknown target"));
+  EXPECT_TRUE(contains(testing::error_of([&] { runs_for_targets(plan, {"shear[g=0,p=100]"}); }), "unknown target"));
+}
+
 TEST_F(PlanGraphTest, AStageTargetBringsAllItsRunsInPlanOrder) {
   const Plan plan = smoke();
   EXPECT_EQ(runs_for_targets(plan, {"micro[f=0.0]", "consolidate"}),
