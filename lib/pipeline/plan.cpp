@@ -19,7 +19,7 @@ struct RunIdParts {
 };
 std::optional<RunIdParts> run_id_parts(const std::string& id) {
   const std::size_t open = id.find('[');
-  if (open == std::string::npos || id.back() != ']') return std::nullopt;
+  if (open == std::string::npos || id.empty() || id.back() != ']') return std::nullopt;
   RunIdParts parts{id.substr(0, open), {}};
   const std::string inside = id.substr(open + 1, id.size() - open - 2);
   std::size_t start = 0;

@@ -144,7 +144,7 @@ TEST(PackSpecimen, SizeRatioThreePacks) {
 // The packed cell's edge over the largest diameter within 5 % of the
 // request, monodisperse and binary.
 TEST(PackSpecimen, CellSizedByCellOverDMaxLandsWithinFivePercent) {
-  for (const auto& [f, ratio] : std::vector<std::pair<double, double>>{{0.0, 5.0}, {0.0, 7.0}, {0.25, 3.5}}) {
+  for (const auto& [f, ratio] : std::vector<std::pair<double, double>>{{0.0, 5.0}, {0.0, 7.0}, {0.2, 3.0}}) {
     const std::string out = out_in("cell_" + std::to_string(ratio));
     ASSERT_EQ(pack(out, {"specimen.fines_content=" + std::to_string(f), "specimen.cell_over_d_max=" + std::to_string(ratio)})
                   .status,
