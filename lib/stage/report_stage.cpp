@@ -65,7 +65,8 @@ void refuse_foreign_folder(const fs::path& folder, const std::string& out) {
 ReportPaths report_paths(const std::string& out) {
   if (out.empty()) throw InputError("--out: give the report's folder (or NAME.h5: NAME/ is written beside it)");
   fs::path path(out);
-  while (path.has_parent_path() && path.filename().empty()) path = path.parent_path();  // "report/" is "report"
+  // "report/" is "report" (a root "/" is its own parent: stop there)
+  while (path.filename().empty() && path.has_parent_path() && path.parent_path() != path) path = path.parent_path();
   if (path.extension() == ".h5") {
     io::check_output_path(out, "the report's numbers (HDF5)");
     const fs::path folder(io::sibling_path(out, ""));
