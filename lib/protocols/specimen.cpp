@@ -210,7 +210,13 @@ PlacedSpecimen place_random(const SpecimenSpec& s) {
   out.counts = particle_counts(s);
   const SpecimenRadii radii = draw_radii(s, out.counts);
   out.counts.fine = static_cast<std::int64_t>(radii.fine.size());
-  const double coarse_volume = cubed_sum(radii.coarse), fine_volume = cubed_sum(radii.fine);
+  // One size per fraction: count times r^3, as before the spread existed,
+  // so that such specimens keep their bits.
+  const double rc = 0.5 * s.coarse_diameter, rf = rc / s.size_ratio;
+  const double coarse_volume = s.size_spread > 0 ? cubed_sum(radii.coarse)
+                                                 : static_cast<double>(out.counts.coarse) * rc * rc * rc;
+  const double fine_volume =
+      s.size_spread > 0 ? cubed_sum(radii.fine) : static_cast<double>(out.counts.fine) * rf * rf * rf;
   if (s.size_spread > 0) out.counts.fines_content = fine_volume / (fine_volume + coarse_volume);
   const double solid = 4.0 / 3.0 * std::numbers::pi * (coarse_volume + fine_volume);
   const double side = std::cbrt(solid / s.placement_solid_fraction);
