@@ -49,7 +49,8 @@ ParticleCounts particle_counts(const SpecimenSpec& spec);
 
 // The void ratio a frictionless pack at 10 kPa is expected to reach, used
 // only to size a cell by cell_over_d_max (a 5 % error in the cell edge is a
-// 15 % error in 1 + e): measured packs, bulk value plus a wall layer.
+// 15 % error in 1 + e): Table 3's e0 less a wall layer 1 / (L / d_max),
+// plus the layer of the requested cell (specimen.cpp).
 double estimated_packed_void_ratio(double fines_content, double cell_over_d_max);
 
 struct PlacedSpecimen {
