@@ -7,9 +7,19 @@
 
 namespace triax::protocols {
 
+const char* stop_rule_name(StopRule rule) {
+  switch (rule) {
+    case StopRule::unbalanced_ratio: return "unbalanced_ratio";
+    case StopRule::settled_void_ratio: return "settled_void_ratio";
+    case StopRule::none: break;
+  }
+  return "none";
+}
+
 CompressionProgress equilibrium_progress(const dem::System& system, double target_stress) {
   CompressionProgress p;
   p.unbalanced_ratio = dem::unbalanced_force_ratio(system);
+  p.void_ratio = dem::void_ratio(system);
   for (int w = 0; w < dem::kWallCount; ++w) {
     const double s = system.walls().stress(w);
     p.mean_stress += s / dem::kWallCount;
@@ -27,8 +37,23 @@ IsotropicCompression::IsotropicCompression(dem::System& system, const Compressio
   for (auto& c : system.walls().control) c = dem::WallControl{true, settings.target_stress, settings.gain_factor, cap};
 }
 
-IsotropicCompression::IsotropicCompression(const CompressionSettings& settings, std::uint64_t steps_taken)
-    : settings_(settings), steps_(steps_taken) {}
+IsotropicCompression::IsotropicCompression(const CompressionSettings& settings, std::uint64_t steps_taken,
+                                           std::vector<CompressionProgress> history)
+    : settings_(settings), steps_(steps_taken), history_(std::move(history)) {
+  if (!history_.empty()) last_ = history_.back();
+}
+
+bool IsotropicCompression::settled() const {
+  const std::uint64_t window = settings_.settle_window;
+  if (window == 0 || history_.empty() || history_.front().steps + window > last_.steps) return false;
+  if (!(last_.unbalanced_ratio < kSettledRatioFactor * settings_.unbalanced_limit)) return false;
+  double lo = last_.void_ratio, hi = last_.void_ratio;
+  for (auto it = history_.rbegin(); it != history_.rend() && it->steps + window >= last_.steps; ++it) {
+    lo = std::min(lo, it->void_ratio);
+    hi = std::max(hi, it->void_ratio);
+  }
+  return hi - lo < settings_.settle_void_ratio_change;
+}
 
 bool IsotropicCompression::advance(dem::System& system, std::uint64_t steps) {
   // Checks fall on whole multiples of check_interval from the start, so a
@@ -39,8 +64,13 @@ bool IsotropicCompression::advance(dem::System& system, std::uint64_t steps) {
     steps_ += settings_.check_interval;
     last_ = equilibrium_progress(system, settings_.target_stress);
     last_.steps = steps_;
-    converged_ = last_.unbalanced_ratio < settings_.unbalanced_limit &&
-                 last_.worst_wall_error < settings_.stress_tolerance;
+    history_.push_back(last_);
+    if (!(last_.worst_wall_error < settings_.stress_tolerance)) continue;
+    if (last_.unbalanced_ratio < settings_.unbalanced_limit)
+      stopped_by_ = StopRule::unbalanced_ratio;
+    else if (settled())
+      stopped_by_ = StopRule::settled_void_ratio;
+    converged_ = stopped_by_ != StopRule::none;
   }
   return finished();
 }

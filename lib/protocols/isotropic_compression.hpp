@@ -4,6 +4,7 @@
 // and every wall within tolerance of the target.
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "dem/system.hpp"
 
@@ -20,13 +21,30 @@ struct CompressionSettings {
   double max_wall_travel_per_step = 1e-3;
   std::uint64_t max_steps = 5000000;
   std::uint64_t check_interval = 200;  // steps between equilibrium checks
+  // The settled-void-ratio rule (0 = off): equilibrium also when, over the
+  // last settle_window steps, the void ratio stayed within
+  // settle_void_ratio_change, the walls within tolerance and the
+  // unbalanced ratio below kSettledRatioFactor x its limit. Why: large
+  // frictionless packings at low pressure hold e to 1e-5 for millions of
+  // steps while the ratio wanders at 2e-4 - 1e-3 (README, "A pack that
+  // converges fast"). A whole number of check intervals.
+  std::uint64_t settle_window = 0;
+  double settle_void_ratio_change = 1e-4;
 };
+
+// The settled rule still asks for a small ratio: 10x the limit.
+inline constexpr double kSettledRatioFactor = 10.0;
+
+// Which rule ended a compression.
+enum class StopRule { none, unbalanced_ratio, settled_void_ratio };
+const char* stop_rule_name(StopRule rule);
 
 struct CompressionProgress {
   std::uint64_t steps = 0;
   double unbalanced_ratio = 0.0;
   double worst_wall_error = 0.0;  // max over walls of |s_w / target - 1|
   double mean_stress = 0.0;       // Pa, mean of the six walls
+  double void_ratio = 0.0;
 };
 
 struct CompressionResult {
@@ -43,14 +61,20 @@ class IsotropicCompression {
   // Servo-controls all six walls of `system` at the target (not on resume),
   // counting steps from `steps_taken` (a compression that follows another).
   IsotropicCompression(dem::System& system, const CompressionSettings& settings, std::uint64_t steps_taken = 0);
-  // Continue one that had taken `steps_taken` steps (a checkpoint).
-  IsotropicCompression(const CompressionSettings& settings, std::uint64_t steps_taken);
+  // Continue one that had taken `steps_taken` steps (a checkpoint), with
+  // the checks it had recorded (history()).
+  IsotropicCompression(const CompressionSettings& settings, std::uint64_t steps_taken,
+                       std::vector<CompressionProgress> history = {});
 
   // Steps at most `steps` more (rounded up to whole check intervals);
   // true when finished (converged or out of steps).
   bool advance(dem::System& system, std::uint64_t steps);
   bool finished() const { return converged_ || steps_ >= settings_.max_steps; }
   bool converged() const { return converged_; }
+  StopRule stopped_by() const { return stopped_by_; }
+  // Every check of this compression, in order (the settled rule's window
+  // and the artifact's convergence trace).
+  const std::vector<CompressionProgress>& history() const { return history_; }
   std::uint64_t steps() const { return steps_; }
   const CompressionProgress& last() const { return last_; }
   const CompressionSettings& settings() const { return settings_; }
@@ -59,7 +83,11 @@ class IsotropicCompression {
   CompressionSettings settings_;
   std::uint64_t steps_ = 0;
   bool converged_ = false;
+  StopRule stopped_by_ = StopRule::none;
   CompressionProgress last_;
+  std::vector<CompressionProgress> history_;
+
+  bool settled() const;
 };
 
 // Measure how far `system` is from isotropic equilibrium at `target`.

@@ -14,6 +14,7 @@ namespace triax::protocols {
 namespace {
 
 constexpr const char* kProtocolName = "pack";
+constexpr const char* kConvergenceTable = "convergence";
 
 dem::SystemState with_friction(dem::SystemState state, double friction) {
   state.material.friction = friction;
@@ -34,8 +35,11 @@ std::uint64_t checkpoint_steps(const ProtocolCheckpoint& c, const PackSettings& 
   // silently give another result.
   if (scalar(c, "target_stress") != settings.pressure ||
       scalar(c, "check_interval") != static_cast<double>(settings.check_interval) ||
-      scalar(c, "precompression_factor") != settings.precompression_factor)
-    throw std::invalid_argument("pack checkpoint: made with another pressure, precompression or check interval");
+      scalar(c, "precompression_factor") != settings.precompression_factor ||
+      scalar(c, "settle_window") != static_cast<double>(settings.settle_window) ||
+      scalar(c, "settle_void_ratio_change") != settings.settle_void_ratio_change)
+    throw std::invalid_argument(
+        "pack checkpoint: made with another pressure, precompression, check interval or settled-void-ratio rule");
   const double steps = scalar(c, "steps");
   if (!(steps >= 0) || steps != std::floor(steps) || steps > 9007199254740992.0)
     throw std::invalid_argument("pack checkpoint: steps is not a non-negative integer");
@@ -45,6 +49,31 @@ std::uint64_t checkpoint_steps(const ProtocolCheckpoint& c, const PackSettings& 
 const ProtocolCheckpoint& validated(const ProtocolCheckpoint& c, const PackSettings& settings) {
   checkpoint_steps(c, settings);
   return c;
+}
+
+// The recorded checks of one stage, from the checkpoint's convergence table.
+std::vector<CompressionProgress> stage_history(const ProtocolCheckpoint& c, int stage) {
+  const auto it = c.tables.find(kConvergenceTable);
+  if (it == c.tables.end()) throw std::invalid_argument("pack checkpoint: the convergence table is missing");
+  std::vector<CompressionProgress> out;
+  for (const std::vector<double>& row : it->second.rows) {
+    if (row.size() != 6) throw std::invalid_argument("pack checkpoint: a convergence row has not 6 columns");
+    if (row[1] != stage) continue;
+    CompressionProgress p;
+    p.steps = static_cast<std::uint64_t>(row[0]);
+    p.unbalanced_ratio = row[2];
+    p.void_ratio = row[3];
+    p.mean_stress = row[4];
+    p.worst_wall_error = row[5];
+    out.push_back(p);
+  }
+  return out;
+}
+
+void append_rows(Table& table, const std::vector<CompressionProgress>& history, int stage) {
+  for (const CompressionProgress& p : history)
+    table.rows.push_back({static_cast<double>(p.steps), static_cast<double>(stage), p.unbalanced_ratio, p.void_ratio,
+                          p.mean_stress, p.worst_wall_error});
 }
 
 }  // namespace
@@ -57,6 +86,8 @@ CompressionSettings compression_settings(const PackSettings& s) {
   c.gain_factor = s.servo_gain;
   c.max_steps = s.max_steps;
   c.check_interval = s.check_interval;
+  c.settle_window = s.settle_window;
+  c.settle_void_ratio_change = s.settle_void_ratio_change;
   return c;
 }
 
@@ -132,13 +163,15 @@ PackProtocol::PackProtocol(const ProtocolCheckpoint& checkpoint, const PackSetti
       system_(std::make_unique<dem::System>(validated(checkpoint, settings).system)),
       stage_(static_cast<int>(scalar(checkpoint, "stage"))),
       precompression_steps_(static_cast<std::uint64_t>(scalar(checkpoint, "precompression_steps"))),
+      precompression_history_(stage_ == 1 ? stage_history(checkpoint, 0) : std::vector<CompressionProgress>{}),
       compression_(stage_ == 0 ? precompression_settings(settings) : compression_settings(settings),
-                   checkpoint_steps(checkpoint, settings)) {
+                   checkpoint_steps(checkpoint, settings), stage_history(checkpoint, stage_)) {
   if (stage_ != 0 && stage_ != 1) throw std::invalid_argument("pack checkpoint: stage is neither 0 nor 1");
 }
 
 void PackProtocol::finish_precompression() {
   precompression_steps_ = compression_.steps();
+  precompression_history_ = compression_.history();
   stage_ = 1;
   // The final stage counts on from here, within the same max_steps.
   compression_ = IsotropicCompression(*system_, compression_settings(settings_), precompression_steps_);
@@ -165,10 +198,11 @@ double PackProtocol::fraction_done() const {
 
 std::string PackProtocol::progress_text() const {
   const CompressionProgress& p = compression_.last();
-  char text[240];
-  std::snprintf(text, sizeof text, "%sstep %llu, unbalanced ratio %.2e (limit %.0e), wall stress %.4g kPa (worst %.2f %% off)",
+  char text[280];
+  std::snprintf(text, sizeof text,
+                "%sstep %llu, e = %.5f, unbalanced ratio %.2e (limit %.0e), wall stress %.4g kPa (worst %.2f %% off)",
                 precompressing() ? "precompression, " : "", static_cast<unsigned long long>(compression_.steps()),
-                p.unbalanced_ratio, compression_.settings().unbalanced_limit, p.mean_stress / 1e3,
+                p.void_ratio, p.unbalanced_ratio, compression_.settings().unbalanced_limit, p.mean_stress / 1e3,
                 100.0 * p.worst_wall_error);
   return text;
 }
@@ -183,7 +217,19 @@ ProtocolCheckpoint PackProtocol::checkpoint() const {
   c.scalars["precompression_factor"] = settings_.precompression_factor;
   c.scalars["stage"] = stage_;
   c.scalars["precompression_steps"] = static_cast<double>(precompression_steps_);
+  c.scalars["settle_window"] = static_cast<double>(settings_.settle_window);
+  c.scalars["settle_void_ratio_change"] = settings_.settle_void_ratio_change;
+  c.tables[kConvergenceTable] = convergence();
   return c;
+}
+
+Table PackProtocol::convergence() const {
+  Table t;
+  t.columns = {"step", "stage", "unbalanced_ratio", "void_ratio", "mean_wall_stress", "worst_wall_error"};
+  t.units = {"1", "1", "1", "1", "Pa", "1"};
+  append_rows(t, precompression_history_, 0);
+  append_rows(t, compression_.history(), stage_);
+  return t;
 }
 
 PackSummary PackProtocol::summary() const {
@@ -204,6 +250,7 @@ PackSummary PackProtocol::summary() const {
   out.mean_coordination = dem::mean_coordination_number(s);
   out.steps = compression_.steps();
   out.precompression_steps = precompressing() ? compression_.steps() : precompression_steps_;
+  out.stopped_by = precompressing() ? StopRule::none : compression_.stopped_by();
   return out;
 }
 

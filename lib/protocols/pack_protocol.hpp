@@ -31,6 +31,12 @@
 //   pack.precompression_factor      10      1      [1, 1000] first to this times the pressure, then back
 //                                                           (1: straight to the pressure)
 //   pack.max_steps                  50000000 1     [1, 1e12] both stages; non-convergence within it: exit 1
+//   pack.settle_window_steps        0       1      [0, 1e9] the settled-void-ratio rule (0: off; a
+//                                                           multiple of 200): a stage also ends when e
+//                                                           stayed within the change below over this
+//                                                           many steps, the walls within tolerance and
+//                                                           the ratio below 10x its limit
+//   pack.settle_void_ratio_change   1e-4    1      (0, 0.1) the largest change of e over that window
 // (the other numbers, the check interval of 200 steps and the wall speed
 // cap of 1e-3 r_min per step, are CompressionSettings' defaults).
 //
@@ -48,6 +54,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dem/system.hpp"
 #include "protocols/isotropic_compression.hpp"
@@ -72,6 +79,9 @@ struct PackSettings {
   double servo_gain = 0.5;               // beta
   std::uint64_t max_steps = 50000000;
   std::uint64_t check_interval = 200;    // steps between equilibrium checks
+  // The settled-void-ratio rule of both stages (CompressionSettings; 0 = off).
+  std::uint64_t settle_window = 0;
+  double settle_void_ratio_change = 1e-4;
 };
 
 // The settings as the compression of each stage sees them: the final one
@@ -92,6 +102,7 @@ struct PackSummary {
   double mean_coordination = 0.0;     // walls included
   std::uint64_t steps = 0;            // steps of the compression, both stages
   std::uint64_t precompression_steps = 0;  // of which at the precompression pressure
+  StopRule stopped_by = StopRule::none;    // of the final stage
 };
 
 // Walls at the bounding box of the spheres (each touches without overlap).
@@ -137,6 +148,10 @@ class PackProtocol final : public ResumableProtocol {
   const dem::System& system() const { return *system_; }
   const PackSettings& settings() const { return settings_; }
   PackSummary summary() const;
+  // Every equilibrium check of both stages: step, stage (0 precompression,
+  // 1 at the pressure), unbalanced ratio, void ratio, mean wall stress and
+  // worst wall error.
+  Table convergence() const;
 
  private:
   void finish_precompression();
@@ -145,6 +160,7 @@ class PackProtocol final : public ResumableProtocol {
   std::unique_ptr<dem::System> system_;
   int stage_ = 0;  // 0: precompression, 1: at the pressure
   std::uint64_t precompression_steps_ = 0;
+  std::vector<CompressionProgress> precompression_history_;  // once the first stage is over
   IsotropicCompression compression_;  // of the current stage
 };
 

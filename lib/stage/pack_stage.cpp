@@ -122,6 +122,18 @@ PackInput read_pack_input(io::Config& config) {
       config.get_double("pack.precompression_factor", d.precompression_factor, io::Range{1, 1000});
   p.max_steps = static_cast<std::uint64_t>(
       config.get_int("pack.max_steps", static_cast<std::int64_t>(d.max_steps), io::Range{1, 1e12}));
+  p.settle_window = static_cast<std::uint64_t>(
+      config.get_int("pack.settle_window_steps", static_cast<std::int64_t>(d.settle_window), io::Range{0, 1e9}));
+  if (p.settle_window % p.check_interval != 0)
+    throw InputError(config.source() + " (or --set): pack.settle_window_steps = " + std::to_string(p.settle_window) +
+                     " is not a multiple of the " + std::to_string(p.check_interval) +
+                     " steps between equilibrium checks; allowed: 0 (off) or a multiple of " +
+                     std::to_string(p.check_interval) + " in [0, 1e9]");
+  p.settle_void_ratio_change = config.get_double("pack.settle_void_ratio_change", d.settle_void_ratio_change,
+                                                 io::Range{0, 0.1, false, false});
+  if (p.settle_window == 0 && config.has("pack.settle_void_ratio_change"))
+    throw InputError(config.source() + " (or --set): pack.settle_void_ratio_change is only used with "
+                     "pack.settle_window_steps > 0, which is not given");
   return in;
 }
 
@@ -286,6 +298,10 @@ int run_pack_stage(const StageOptions& options) {
   writer.set_attribute("/", "pack_steps", r.steps);
   writer.set_attribute("/", "precompression_steps", r.precompression_steps);
   writer.set_attribute("/", "precompression_factor", s.precompression_factor);
+  writer.set_attribute("/", "stopped_by", protocols::stop_rule_name(r.stopped_by));
+  writer.set_attribute("/", "settle_window_steps", s.settle_window);
+  const protocols::Table trace = pack.convergence();
+  writer.write_table("/convergence", trace.columns, trace.rows, trace.units);
   writer.set_attribute("/", "seed", input.spec ? static_cast<std::int64_t>(input.spec->seed) : std::int64_t{-1});
   if (search) {
     writer.set_attribute("/", "target_void_ratio", search->target().void_ratio);
@@ -316,8 +332,9 @@ int run_pack_stage(const StageOptions& options) {
     std::printf("cell_size_over_d_max_target: %.4f\n", *input.spec->cell_over_d_max);
   std::printf("cell_size_over_d_max: %.4f\nunbalanced_ratio: %.3e\nmean_wall_stress_kpa: %.6g\n",
               r.cell_size_over_d_max, r.unbalanced_ratio, r.mean_wall_stress / 1e3);
-  std::printf("mean_coordination: %.4f\nprecompression_steps: %llu\nwritten: %s\n", r.mean_coordination,
-              static_cast<unsigned long long>(r.precompression_steps), options.out.c_str());
+  std::printf("mean_coordination: %.4f\nprecompression_steps: %llu\nstopped_by: %s\nwritten: %s\n",
+              r.mean_coordination, static_cast<unsigned long long>(r.precompression_steps),
+              protocols::stop_rule_name(r.stopped_by), options.out.c_str());
   return 0;
 }
 

@@ -15,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
+#include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"
 #include "io/program.hpp"
 #include "io/sphere_csv.hpp"
@@ -101,7 +104,9 @@ const std::vector<std::string> kBinarySets = {
 // The uninterrupted one-thread run that the others are compared with.
 const std::string& reference_run() {
   static const std::string path = [] {
-    const std::string out = (test_dir("reference") / "pack.h5").string();
+    // One folder per process: ctest runs each test in its own process, and
+    // two of them building the reference side by side must not share it.
+    const std::string out = (test_dir("reference_" + std::to_string(getpid())) / "pack.h5").string();
     const Outcome outcome = run_stage(options_for(out, kBinarySets));
     if (outcome.status != 0) throw std::runtime_error("pack_test: reference run failed: " + outcome.errors);
     return out;
@@ -133,6 +138,109 @@ TEST(PackStage, WritesThePackedStateWithItsSummary) {
   EXPECT_LT(root_double(out, "unbalanced_ratio"), 1e-3);
   for (int w = 0; w < dem::kWallCount; ++w) EXPECT_NEAR(state.walls.stress(w), 10e3, 0.005 * 10e3) << "wall " << w;
   EXPECT_NEAR(root_double(out, "mean_wall_stress"), 10e3, 0.005 * 10e3);
+  EXPECT_EQ(root_string(out, "stopped_by"), "unbalanced_ratio");
+
+  // The convergence trace: every check of both stages, the last one the state written.
+  const protocols::Table trace = io::read_table(out, "/convergence");
+  ASSERT_EQ(trace.columns, (std::vector<std::string>{"step", "stage", "unbalanced_ratio", "void_ratio",
+                                                      "mean_wall_stress", "worst_wall_error"}));
+  ASSERT_FALSE(trace.rows.empty());
+  const std::vector<double>& last = trace.rows.back();
+  EXPECT_EQ(last[0], static_cast<double>(root_count(out, "pack_steps")));
+  EXPECT_EQ(last[1], 1.0);
+  EXPECT_EQ(last[2], root_double(out, "unbalanced_ratio"));
+  EXPECT_EQ(last[3], root_double(out, "void_ratio"));
+  std::uint64_t precompression_rows = 0;
+  for (std::size_t k = 0; k < trace.rows.size(); ++k) {
+    EXPECT_EQ(trace.rows[k][0], 200.0 * static_cast<double>(k + 1)) << "a check every 200 steps, row " << k;
+    precompression_rows += trace.rows[k][1] == 0.0;
+  }
+  EXPECT_EQ(200 * precompression_rows, root_count(out, "precompression_steps"));
+}
+
+// The settled-void-ratio rule (pack.settle_window_steps): with a ratio limit
+// of 1e-5 that takes 55,600 steps, e holds within 1e-3 over 2000 steps long
+// before. The stop must be where the rule says: the walls within tolerance,
+// the ratio below 10x its limit but not below it, and e within the change
+// over the whole window, which lies in the final stage.
+TEST(PackStage, SettledVoidRatioRuleStopsWhereTheVoidRatioHolds) {
+  const fs::path dir = test_dir("settled");
+  const std::string out = (dir / "pack.h5").string();
+  std::vector<std::string> sets = kBinarySets;
+  sets.back() = "pack.unbalanced_ratio_limit=1e-5";
+  sets.push_back("pack.settle_window_steps=2000");
+  sets.push_back("pack.settle_void_ratio_change=1e-3");
+  const Outcome outcome = run_stage(options_for(out, sets));
+  ASSERT_EQ(outcome.status, 0) << outcome.errors;
+  EXPECT_NE(outcome.output.find("stopped_by: settled_void_ratio"), std::string::npos) << outcome.output;
+  EXPECT_EQ(root_string(out, "stopped_by"), "settled_void_ratio");
+  const double ratio = root_double(out, "unbalanced_ratio");
+  EXPECT_GE(ratio, 1e-5);
+  EXPECT_LT(ratio, 1e-4);
+
+  const protocols::Table trace = io::read_table(out, "/convergence");
+  const double end = trace.rows.back()[0];
+  EXPECT_EQ(end, static_cast<double>(root_count(out, "pack_steps")));
+  double lo = INFINITY, hi = -INFINITY;
+  int in_window = 0;
+  for (const std::vector<double>& row : trace.rows) {
+    if (row[0] + 2000 < end) continue;
+    EXPECT_EQ(row[1], 1.0) << "the window lies in the final stage";
+    lo = std::min(lo, row[3]);
+    hi = std::max(hi, row[3]);
+    ++in_window;
+  }
+  EXPECT_EQ(in_window, 11);  // steps end - 2000 .. end
+  EXPECT_LT(hi - lo, 1e-3);
+  EXPECT_LT(trace.rows.back()[5], 0.005);
+  // It stopped at the first check where the rule held: at the check before, it did not.
+  const double first_final = static_cast<double>(root_count(out, "precompression_steps")) + 200.0;
+  const std::vector<double>& before = trace.rows[trace.rows.size() - 2];
+  double lo_before = INFINITY, hi_before = -INFINITY;
+  for (const std::vector<double>& row : trace.rows)
+    if (row[0] <= before[0] && row[0] + 2000 >= before[0]) {
+      lo_before = std::min(lo_before, row[3]);
+      hi_before = std::max(hi_before, row[3]);
+    }
+  const bool held_before = first_final + 2000 <= before[0] && before[2] < 1e-4 && before[5] < 0.005 &&
+                           hi_before - lo_before < 1e-3;
+  EXPECT_FALSE(held_before);
+
+  // Resumed after every chunk, it stops at the very same step with the same bytes:
+  // the window's history travels in the checkpoint.
+  const std::string resumed = (dir / "resumed.h5").string();
+  StageOptions o = options_for(resumed, sets);
+  o.checkpoint_seconds = 0;
+  int pieces = 0;
+  for (Outcome piece;; ++pieces) {
+    io::request_stop();
+    piece = run_stage(o);
+    io::clear_stop_request();
+    if (piece.status == 0) break;
+    ASSERT_EQ(piece.status, 3) << piece.errors;
+    o.resume = true;
+    ASSERT_LT(pieces, 100);
+  }
+  EXPECT_GT(pieces, 3);
+  EXPECT_TRUE(bytes_of(resumed) == bytes_of(out)) << "resumed artifact differs from the uninterrupted one";
+}
+
+// The rule's keys: a window that is not a whole number of checks, a change
+// outside (0, 0.1), and a change without a window are refused (exit 2).
+TEST(PackStage, SettledVoidRatioKeysAreCheckedWithTheirRanges) {
+  const fs::path dir = test_dir("settled_keys");
+  const std::string out = (dir / "pack.h5").string();
+  const Outcome odd = run_stage(options_for(out, {"pack.settle_window_steps=1500"}));
+  EXPECT_EQ(odd.status, 2);
+  EXPECT_NE(odd.errors.find("pack.settle_window_steps = 1500 is not a multiple of the 200"), std::string::npos)
+      << odd.errors;
+  const Outcome big = run_stage(options_for(out, {"pack.settle_window_steps=2000", "pack.settle_void_ratio_change=0.5"}));
+  EXPECT_EQ(big.status, 2);
+  EXPECT_NE(big.errors.find("pack.settle_void_ratio_change"), std::string::npos) << big.errors;
+  const Outcome alone = run_stage(options_for(out, {"pack.settle_void_ratio_change=1e-4"}));
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_NE(alone.errors.find("only used with pack.settle_window_steps > 0"), std::string::npos) << alone.errors;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // Beside the artifact, its ParaView view (io/state_xdmf.hpp): the particles
