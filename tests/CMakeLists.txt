@@ -35,6 +35,7 @@ triax_test(io_test
   io/text_file_test.cpp
   io/checkpoint_file_test.cpp
   io/run_loop_test.cpp
+  io/data_hash_test.cpp
 )
 
 set(TRIAX_TEST_LIBS triax_fit Eigen3::Eigen)

@@ -5,6 +5,7 @@ add_library(triax_io
   checkpoint_file.cpp
   config.cpp
   content_hash.cpp
+  data_hash.cpp
   engine_config.cpp
   hdf5.cpp
   program.cpp

@@ -16,6 +16,7 @@
 #include "dem/input_error.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/content_hash.hpp"
+#include "io/data_hash.hpp"
 #include "io/text_file.hpp"
 
 #ifndef TRIAX_VERSION
@@ -65,7 +66,7 @@ std::string file_hash(const std::string& path) {
 Provenance make_provenance(const std::string& program, const Config& config,
                            const std::vector<std::string>& input_paths) {
   Provenance provenance{program, TRIAX_VERSION, config.resolved_yaml(), {}};
-  for (const std::string& path : input_paths) provenance.input_hashes.push_back(file_hash(path));
+  for (const std::string& path : input_paths) provenance.input_hashes.push_back(data_hash(path));
   return provenance;
 }
 

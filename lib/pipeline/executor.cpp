@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "io/data_hash.hpp"
 #include "io/stage_run.hpp"
 #include "io/text_file.hpp"
 #include "pipeline/lock_file.hpp"
@@ -152,7 +153,7 @@ class Execution {
     const double seconds = std::chrono::duration<double>(Clock::now() - r.started).count();
     const StageEnd end = stage_end(exit, r.run_dir);
     if (end.made) {
-      const std::string output = io::file_hash(r.run_dir + "/out.h5");
+      const std::string output = io::data_hash(r.run_dir + "/out.h5");
       store_.commit_run(r.run_dir, r.key.key, output);
       phase_[r.id] = Phase::done;
       outputs_[r.id] = output;

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "dem/input_error.hpp"
+#include "io/data_hash.hpp"
 #include "io/stage_run.hpp"
 #include "pipeline/executor.hpp"
 #include "pipeline/launcher.hpp"
@@ -161,7 +162,7 @@ class Job {
       if (!tail.empty()) log_ << tail << std::endl;
       return 1;
     }
-    const std::string output = io::file_hash(dir + "/out.h5");
+    const std::string output = io::data_hash(dir + "/out.h5");
     store_.commit_run(dir, key.key, output);
     record(run, key, output, lock_path);
     log_ << tag << " " << run_id_ << " ok " << seconds_text(seconds) << ", log: " << store_.log_path(key.key)

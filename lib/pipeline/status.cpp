@@ -3,6 +3,7 @@
 #include <map>
 #include <optional>
 
+#include "io/data_hash.hpp"
 #include "io/stage_run.hpp"
 #include "pipeline/config_diff.hpp"
 
@@ -54,7 +55,7 @@ RunStatus assess_run(const PlannedRun& run, const RunKey& key, const Store& stor
   if (store.has_output(key.key)) {
     const std::optional<std::string> expected =
         locked_under_key ? std::optional<std::string>(entry->output) : store.recorded_output_hash(key.key);
-    const std::string actual = io::file_hash(store.output_path(key.key));
+    const std::string actual = io::data_hash(store.output_path(key.key));
     if (expected && *expected == actual) {
       status.state = RunState::fresh;
       status.output_hash = actual;

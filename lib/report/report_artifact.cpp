@@ -9,7 +9,7 @@ void write_report_artifact(io::ArtifactWriter& writer, const StudyInputs& study,
                            const std::vector<Figure>& figures, const Published& published) {
   writer.set_attribute("/", "stage", "report");
   writer.set_attribute("/", "figures", figures.size());
-  writer.set_attribute("/", "inputs", study.files.size());
+  writer.set_attribute("/", "input_count", study.files.size());  // "inputs" is the provenance: their hashes
 
   std::vector<std::vector<double>> rows;
   std::vector<std::string> quantities;

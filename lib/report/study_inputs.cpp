@@ -5,6 +5,7 @@
 #include <map>
 
 #include "dem/input_error.hpp"
+#include "io/data_hash.hpp"
 #include "io/artifact_values.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/stage_run.hpp"
@@ -101,7 +102,7 @@ StudyInputs read_study_inputs(const std::vector<std::string>& paths, double fine
     a.program_version = io::has_attribute(path, "/", "program_version")
                             ? io::read_string_attribute(path, "/", "program_version")
                             : std::string("unknown");
-    a.hash = io::file_hash(path);
+    a.hash = io::data_hash(path);
     if (a.program == "triax-pack") {
       const auto [coarse, fine] = particle_counts(path, "");
       study.packs.push_back({k, attribute(path, "/", "fines_content"), attribute(path, "/", "confining_pressure"),

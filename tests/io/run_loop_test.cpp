@@ -14,6 +14,7 @@
 #include "dem/system.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/content_hash.hpp"
+#include "io/data_hash.hpp"
 #include "io/stage_run.hpp"
 #include "io/stop_signal.hpp"
 
@@ -235,7 +236,7 @@ TEST_F(RunLoopTest, ProvenanceCarriesParametersAndInputHashes) {
   EXPECT_EQ(p.program, "triax-shear");
   EXPECT_FALSE(p.program_version.empty());
   EXPECT_EQ(p.parameters_yaml, config.resolved_yaml());
-  EXPECT_EQ(p.input_hashes, (std::vector<std::string>{file_hash(file("a.h5")), file_hash(file("b.h5"))}));
+  EXPECT_EQ(p.input_hashes, (std::vector<std::string>{data_hash(file("a.h5")), data_hash(file("b.h5"))}));
   // The same run again gives the same provenance (nothing from the clock).
   const Provenance q = make_provenance("triax-shear", config, {file("a.h5"), file("b.h5")});
   EXPECT_EQ(q.program_version, p.program_version);

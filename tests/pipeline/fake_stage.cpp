@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "dem/input_error.hpp"
+#include "io/data_hash.hpp"
 #include "io/config.hpp"
 #include "io/program.hpp"
 #include "io/stage_run.hpp"
@@ -86,7 +87,7 @@ int run(const Options& o) {
   const std::string parameters =
       "fake: {value: " + std::to_string(value) + ", omit_series: " + (omit_series ? "true" : "false") + "}\n";
   io::Provenance provenance{"triax-fake-stage", "test", parameters, {}};
-  for (const std::string& input : o.inputs) provenance.input_hashes.push_back(io::file_hash(input));
+  for (const std::string& input : o.inputs) provenance.input_hashes.push_back(io::data_hash(input));
   io::ArtifactWriter writer(o.out, provenance);
   writer.set_attribute("/", "value", total);
   writer.set_attribute("/", "label", "fake");

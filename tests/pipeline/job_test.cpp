@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "io/data_hash.hpp"
 #include "io/stage_run.hpp"
 #include "pipeline/commands.hpp"
 #include "pipeline/job.hpp"
@@ -84,7 +85,7 @@ TEST_F(JobTest, AJobGivesTheKeyOutputAndLockEntryOfALocalRunAndIsThenANoOp) {
   EXPECT_TRUE(contains(job_log_, "run shear[p=100] (triax-fake-stage, key ")) << job_log_;
   EXPECT_TRUE(contains(job_log_, "shear[p=100] ok ")) << job_log_;
   const LockEntry by_job = lock().runs.at("shear[p=100]");
-  const std::string output_by_job = io::file_hash(output_of("shear[p=100]"));
+  const std::string output_by_job = io::data_hash(output_of("shear[p=100]"));
   EXPECT_EQ(by_job.output, output_by_job);
   EXPECT_EQ(lock().runs.size(), 3u);  // pack and consolidate kept
   EXPECT_TRUE(fs::exists(store().named_path("chain", "shear[p=100]") + "/out.h5"));
@@ -100,7 +101,7 @@ TEST_F(JobTest, AJobGivesTheKeyOutputAndLockEntryOfALocalRunAndIsThenANoOp) {
   fs::remove(lock_path());
   ASSERT_EQ(run(1, {"shear[p=100]"}).count(Outcome::ran), 3u) << log_;
   EXPECT_EQ(lock().runs.at("shear[p=100]"), by_job);
-  EXPECT_EQ(io::file_hash(output_of("shear[p=100]")), output_by_job);
+  EXPECT_EQ(io::data_hash(output_of("shear[p=100]")), output_by_job);
 }
 
 TEST_F(JobTest, ALocalRunFindsWhatJobsRanFresh) {

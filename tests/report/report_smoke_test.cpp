@@ -16,6 +16,8 @@
 #include <sstream>
 
 #include "io/artifact_values.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/data_hash.hpp"
 #include "io/state_file.hpp"
 #include "io/xdmf_check.hpp"
 #include "report/gnuplot.hpp"
@@ -155,6 +157,10 @@ TEST_F(ReportOnSmoke, RerunsAreByteIdenticalAndTheFolderFormWorks) {
   ASSERT_EQ(run_report(inputs, dir_ / "a"), 0) << text_of(dir_ / "stderr.txt");
   ASSERT_EQ(run_report(inputs, dir_ / "b.h5"), 0) << text_of(dir_ / "stderr.txt");
   EXPECT_EQ(text_of(dir_ / "a" / "report.h5"), text_of(dir_ / "b.h5"));
+  // Its provenance names every input by its data hash, as every artifact's does.
+  std::vector<std::string> hashes;
+  for (const std::string& input : inputs) hashes.push_back(io::data_hash(input));
+  EXPECT_EQ(io::read_provenance((dir_ / "b.h5").string()).input_hashes, hashes);
   EXPECT_EQ(text_of(dir_ / "a" / "report.md"), text_of(dir_ / "b" / "report.md"));
   for (const auto& f : fs::directory_iterator(dir_ / "a" / "figures"))
     if (f.path().extension() != ".png") {  // PNG bytes: see README (cairo)
