@@ -239,15 +239,19 @@ std::pair<double, double> rounded(double lo, double hi, bool log) {
   }
   if (std::abs(q) > 22) return {lo, hi};
   const double step = decimal(m, q);
-  const double a = std::floor(lo / step + 1e-9), b = std::ceil(hi / step - 1e-9);
+  // A value past a round number by less than 0.1 % of a step (a shear's
+  // last record a hair beyond 20 % strain) does not widen the range by a
+  // whole step: the axis ends at 20, not 25.
+  const double a = std::floor(lo / step + 1e-3), b = std::ceil(hi / step - 1e-3);
   if (std::abs(a) > 1e15 || std::abs(b) > 1e15) return {lo, hi};
   return {decimal(static_cast<long long>(a) * m, q), decimal(static_cast<long long>(b) * m, q)};
 }
 
 // The range command of one axis: its own bounds; else, for the x axis of a
-// figure of several panels, the round range of every panel's x values
-// (the panels share it); else gnuplot's autoscale, unless the panel has
-// nothing to place, where autoscale would fail: then a stand-in range.
+// 2D figure, the round range of every panel's x values (the panels share
+// it; gnuplot's autoscale would widen 20.001 to 25); else gnuplot's
+// autoscale, unless the panel has nothing to place, where autoscale would
+// fail: then a stand-in range.
 std::string range(const std::string& which, const Axis& axis, const std::optional<Extent>& shared, bool empty) {
   std::optional<double> lo = axis.min, hi = axis.max;
   if (shared && shared->lo && (!lo || !hi)) {
@@ -322,7 +326,7 @@ std::string panel_commands(const Figure& figure, std::size_t k, const std::vecto
     for (std::size_t i = 0; i < series.x.size() && empty; ++i)
       if (series.panel == k && placeable_point(figure, series, i)) empty = false;
   std::optional<Extent> shared;
-  if (several) shared = shared_x(figure, panel.x);
+  if (!figure.three_d) shared = shared_x(figure, panel.x);
 
   std::string text = "# Panel " + std::to_string(k + 1) + " of " + std::to_string(figure.panels.size()) + "\n";
   if (several || figure.title.empty())

@@ -194,6 +194,29 @@ TEST(GnuplotScript, TwoPanelsGiveOnePlotPerPanelPerPicture) {
   EXPECT_EQ(count_lines_starting(script, "set xrange [0:3]"), 4u);
 }
 
+// Figs. 10 and 14: a shear's records end a hair past 20 % strain; the
+// axis ends at 20 (gnuplot's autoscale said 25), one panel or several.
+TEST(GnuplotScript, AStrainAxisEndsAtTheRoundNumberTheDataReach) {
+  for (const std::size_t panels : {1u, 2u}) {
+    Figure f;
+    f.name = "fig14_strain";
+    f.title = "strain";
+    for (std::size_t k = 0; k < panels; ++k) f.panels.push_back(Panel{Axis{"axial strain (%)"}, Axis{"q/p"}});
+    Series s;
+    s.title = "curve";
+    s.x = {0, 5, 10, 20.00004};
+    s.y = {0, 1, 1.2, 1.1};
+    for (std::size_t k = 0; k < panels; ++k) {
+      s.panel = k;
+      f.series.push_back(s);
+    }
+    const std::string script = gnuplot_script(f);
+    EXPECT_EQ(count_lines_starting(script, "set xrange [0:20]"), 2u * panels) << panels << " panel(s)\n" << script;
+    f.series[0].x.back() = 20.1;  // 2 % of a step past: a real overshoot widens it
+    EXPECT_EQ(count_lines_starting(gnuplot_script(f), "set xrange [0:25]"), 2u * panels);
+  }
+}
+
 TEST(GnuplotScript, DatablocksHoldExactlyTheFinitePoints) {
   Figure f = two_panel_figure();
   f.series[0].y[1] = 0.1;  // prints as the shortest text that reads back the same
