@@ -24,12 +24,16 @@ std::vector<std::string> ids_of(const std::vector<InputHash>& inputs) {
 
 }  // namespace
 
+bool ran_in(const Store& store, const LockEntry& entry) {
+  return store.has_output(entry.key) || store.recorded_config(entry.key).has_value();
+}
+
 std::vector<std::string> changes_since(const LockEntry& entry, const PlannedRun& run, const RunKey& key,
-                                       const Store& store, bool compare_inputs) {
+                                       const Store& store, bool compare_inputs, bool compare_program) {
   std::vector<std::string> changes;
   if (entry.program != run.program)
     changes.push_back("program changed (" + entry.program + " -> " + run.program + ")");
-  else if (entry.program_hash != key.program_hash)
+  else if (compare_program && entry.program_hash != key.program_hash)
     changes.push_back("program " + run.program + " changed");
   if (entry.config_hash != key.config_hash) {
     const std::optional<std::string> before = store.recorded_config(entry.key);
@@ -77,6 +81,17 @@ RunStatus assess_run(const PlannedRun& run, const RunKey& key, const Store& stor
     status.reasons.push_back("not in the store " + store.root());
     return status;
   }
+  if (!ran_in(store, *entry)) {
+    // The lock file's entry was run in another store (a fresh clone's, another
+    // machine's): this store has no run to compare a program or an input's
+    // output with. The run is new here; say what else differs from the
+    // recorded one (its configuration, its inputs' ids).
+    status.reasons.push_back("new in this store");
+    for (std::string& change : changes_since(*entry, run, key, store, /*compare_inputs=*/false,
+                                             /*compare_program=*/false))
+      status.reasons.push_back(std::move(change));
+    return status;
+  }
   status.state = RunState::stale;
   status.reasons = changes_since(*entry, run, key, store, /*compare_inputs=*/true);
   if (status.reasons.empty()) status.reasons.push_back("run key changed (" + entry->key + " -> " + key.key + ")");
@@ -110,7 +125,8 @@ std::vector<RunStatus> survey(const Plan& plan, const std::vector<std::string>& 
     const auto locked = lock.runs.find(id);
     if (locked != lock.runs.end()) {
       const RunKey partial = make_run_key(program.hash, run.config_yaml, {});
-      for (std::string& change : changes_since(locked->second, run, partial, store, /*compare_inputs=*/false))
+      for (std::string& change : changes_since(locked->second, run, partial, store, /*compare_inputs=*/false,
+                                               /*compare_program=*/ran_in(store, locked->second)))
         waiting.reasons.push_back(std::move(change));
     }
     statuses.push_back(std::move(waiting));

@@ -42,9 +42,14 @@ RunStatus assess_run(const PlannedRun& run, const RunKey& key, const Store& stor
 // components: "program triax-shear changed", "config changed
 // (shear.confining_pressure_kpa: 100 -> 200)", "input consolidate[f=0.2]
 // changed". Inputs are compared only when compare_inputs (a waiting run's
-// input hashes are not known).
+// input hashes are not known), the program's hash only when
+// compare_program (an entry run in another store was run by another build).
 std::vector<std::string> changes_since(const LockEntry& entry, const PlannedRun& run, const RunKey& key,
-                                       const Store& store, bool compare_inputs);
+                                       const Store& store, bool compare_inputs, bool compare_program = true);
+
+// Whether the lock file's entry was run in this store (its key is there):
+// only then do its program and input hashes say anything about this store.
+bool ran_in(const Store& store, const LockEntry& entry);
 
 // The status of every run in `ids` (plan order, inputs before readers, as
 // runs_for_targets gives), each key computed from its inputs' current

@@ -49,6 +49,22 @@ TEST_F(StatusTest, AChangedProgramIsNamed) {
   EXPECT_EQ(status_of("fit"), "fresh");
 }
 
+// A fresh clone: the committed lock file was written by another store and
+// build. Its runs are new here, not "stale: program changed"; that the
+// pipeline file changed a run's configuration since the lock is still said
+// (which keys, only a store that ran the old one can tell).
+TEST_F(StatusTest, ALockFileFromAnotherStoreSaysNewNotProgramChanged) {
+  run();
+  fs::remove_all(store_root());
+  std::ofstream(dir_ / "bin" / "triax-fake-stage", std::ios::app | std::ios::binary) << '\0';  // another build
+  EXPECT_EQ(status_of("pack"), "missing: new in this store");
+  EXPECT_EQ(status_of("consolidate"), "waits for pack");
+  set_config("consolidate", "fake:\n  value: 2.5\n");
+  EXPECT_EQ(status_of("consolidate"), "waits for pack; config changed");
+  run(1, {"pack"});
+  EXPECT_EQ(status_of("consolidate"), "missing: new in this store; config changed");
+}
+
 TEST_F(StatusTest, ConfigChangesFlattenNestedKeysAndCompareListsByText) {
   EXPECT_EQ(config_changes("a: {b: 1, c: [1, 2]}\nd: x\n", "a: {b: 2, c: [1, 3]}\ne: y\n"),
             (Ids{"a.b: 1 -> 2", "a.c: [1, 2] -> [1, 3]", "d: x -> (none)", "e: (none) -> y"}));
