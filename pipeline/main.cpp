@@ -13,6 +13,7 @@
 #include "pipeline/plan.hpp"
 #include "pipeline/slurm_client.hpp"
 #include "pipeline/slurm_submit.hpp"
+#include "pipeline/status.hpp"
 
 namespace {
 
@@ -67,6 +68,10 @@ int main(int argc, char** argv) {
                 "run is fresh); nothing is cancelled");
   CLI::App* status = app.add_subcommand("status", "say for each run whether it is fresh, and if not why");
   add_common(status, true);
+  bool in_full = false;
+  status->add_flag("-v,--verbose", in_full,
+                   "name every run of a long list (a report's 57 changed inputs), not the first " +
+                       std::to_string(pipeline::kListedRuns) + " and a count");
   CLI::App* check = app.add_subcommand("check", "compare the store's outputs with the golden file");
   add_common(check, true);
   CLI::App* bless = app.add_subcommand("bless", "write the store's outputs into the golden file");
@@ -102,7 +107,7 @@ int main(int argc, char** argv) {
     }
     if (run->parsed()) return pipeline::run_pipeline(plan, workspace, jobs, targets, std::cerr);
     if (job->parsed()) return pipeline::run_job(plan, workspace, run_id, std::cerr);
-    if (status->parsed()) return pipeline::show_status(plan, workspace, std::cout);
+    if (status->parsed()) return pipeline::show_status(plan, workspace, std::cout, nullptr, in_full);
     if (check->parsed()) return pipeline::check_pipeline(plan, workspace, std::cout);
     return pipeline::bless_pipeline(plan, workspace, targets, std::cout);
   });

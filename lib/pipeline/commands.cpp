@@ -45,7 +45,7 @@ int run_pipeline(const Plan& plan, const Workspace& workspace, int jobs, const s
   return summary.count(Outcome::failed) + summary.count(Outcome::blocked) > 0 ? 1 : 0;
 }
 
-int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out, SlurmClient* slurm) {
+int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out, SlurmClient* slurm, bool in_full) {
   const Store store(workspace.store_root);
   ProgramIdentities programs(workspace.programs);
   const std::vector<RunStatus> statuses =
@@ -63,7 +63,7 @@ int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out,
     std::string id = s.id;
     id.resize(width, ' ');
     const auto job = jobs.find(s.id);
-    out << id << "  " << (job != jobs.end() ? job->second : describe(s)) << "\n";
+    out << id << "  " << (job != jobs.end() ? job->second : describe(s, in_full)) << "\n";
     fresh += s.state == RunState::fresh ? 1 : 0;
   }
   out << fresh << " of " << statuses.size() << " runs fresh (store " << store.root() << ", lock file "

@@ -30,7 +30,8 @@ int run_pipeline(const Plan& plan, const Workspace& workspace, int jobs, const s
 // `triax status`: one line per run, fresh or why not; for the runs of the
 // plan's latest SLURM submission (STORE/slurm/PLAN/jobs.yaml) also the
 // job id, its state and its log. `slurm` null: the real sbatch/squeue.
-int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out, SlurmClient* slurm = nullptr);
+int show_status(const Plan& plan, const Workspace& workspace, std::ostream& out, SlurmClient* slurm = nullptr,
+                bool in_full = false);
 // `triax check`: the comparison table; 1 on any failure or missing run.
 int check_pipeline(const Plan& plan, const Workspace& workspace, std::ostream& out);
 // `triax bless`: writes the golden file, lists what changed.

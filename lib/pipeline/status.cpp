@@ -1,5 +1,6 @@
 #include "pipeline/status.hpp"
 
+#include <cstdint>
 #include <map>
 #include <optional>
 
@@ -24,12 +25,19 @@ std::vector<std::string> ids_of(const std::vector<InputHash>& inputs) {
 
 }  // namespace
 
+std::string listed(const std::vector<std::string>& names, std::size_t shown) {
+  if (names.size() <= shown) return joined(names, ", ");
+  const std::vector<std::string> first(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(shown));
+  return joined(first, ", ") + " and " + std::to_string(names.size() - shown) + " more";
+}
+
 bool ran_in(const Store& store, const LockEntry& entry) {
   return store.has_output(entry.key) || store.recorded_config(entry.key).has_value();
 }
 
 std::vector<std::string> changes_since(const LockEntry& entry, const PlannedRun& run, const RunKey& key,
-                                       const Store& store, bool compare_inputs, bool compare_program) {
+                                       const Store& store, bool compare_inputs, bool compare_program,
+                                       std::size_t shown) {
   std::vector<std::string> changes;
   if (entry.program != run.program)
     changes.push_back("program changed (" + entry.program + " -> " + run.program + ")");
@@ -41,11 +49,14 @@ std::vector<std::string> changes_since(const LockEntry& entry, const PlannedRun&
     changes.push_back(keys.empty() ? "config changed" : "config changed (" + joined(keys, ", ") + ")");
   }
   if (ids_of(entry.inputs) != run.inputs) {
-    changes.push_back("inputs changed ([" + joined(ids_of(entry.inputs), ", ") + "] -> [" + joined(run.inputs, ", ") +
+    changes.push_back("inputs changed ([" + listed(ids_of(entry.inputs), shown) + "] -> [" + listed(run.inputs, shown) +
                       "])");
   } else if (compare_inputs) {
+    std::vector<std::string> changed;
     for (std::size_t k = 0; k < entry.inputs.size() && k < key.inputs.size(); ++k)
-      if (entry.inputs[k].output != key.inputs[k].output) changes.push_back("input " + entry.inputs[k].id + " changed");
+      if (entry.inputs[k].output != key.inputs[k].output) changed.push_back(entry.inputs[k].id);
+    if (changed.size() == 1) changes.push_back("input " + changed.front() + " changed");
+    if (changed.size() > 1) changes.push_back(std::to_string(changed.size()) + " inputs changed: " + listed(changed, shown));
   }
   return changes;
 }
@@ -95,6 +106,9 @@ RunStatus assess_run(const PlannedRun& run, const RunKey& key, const Store& stor
   status.state = RunState::stale;
   status.reasons = changes_since(*entry, run, key, store, /*compare_inputs=*/true);
   if (status.reasons.empty()) status.reasons.push_back("run key changed (" + entry->key + " -> " + key.key + ")");
+  std::vector<std::string> in_full =
+      changes_since(*entry, run, key, store, /*compare_inputs=*/true, /*compare_program=*/true, SIZE_MAX);
+  if (!in_full.empty() && in_full != status.reasons) status.reasons_in_full = std::move(in_full);
   return status;
 }
 
@@ -121,21 +135,27 @@ std::vector<RunStatus> survey(const Plan& plan, const std::vector<std::string>& 
       if (statuses.back().state == RunState::fresh) fresh_outputs[id] = statuses.back().output_hash;
       continue;
     }
-    RunStatus waiting{id, RunState::waiting, {}, "", {"waits for " + joined(not_fresh, ", ")}, ""};
+    RunStatus waiting{id, RunState::waiting, {}, "", {"waits for " + listed(not_fresh, kListedRuns)}, ""};
+    std::vector<std::string> in_full = {"waits for " + listed(not_fresh, SIZE_MAX)};
     const auto locked = lock.runs.find(id);
     if (locked != lock.runs.end()) {
       const RunKey partial = make_run_key(program.hash, run.config_yaml, {});
-      for (std::string& change : changes_since(locked->second, run, partial, store, /*compare_inputs=*/false,
-                                               /*compare_program=*/ran_in(store, locked->second)))
+      const bool ran_here = ran_in(store, locked->second);
+      for (std::string& change : changes_since(locked->second, run, partial, store, /*compare_inputs=*/false, ran_here))
         waiting.reasons.push_back(std::move(change));
+      for (std::string& change :
+           changes_since(locked->second, run, partial, store, /*compare_inputs=*/false, ran_here, SIZE_MAX))
+        in_full.push_back(std::move(change));
     }
+    if (in_full != waiting.reasons) waiting.reasons_in_full = std::move(in_full);
     statuses.push_back(std::move(waiting));
   }
   return statuses;
 }
 
-std::string describe(const RunStatus& status) {
-  const std::string reasons = joined(status.reasons, "; ");
+std::string describe(const RunStatus& status, bool in_full) {
+  const std::string reasons =
+      joined(in_full && !status.reasons_in_full.empty() ? status.reasons_in_full : status.reasons, "; ");
   switch (status.state) {
     case RunState::fresh: return "fresh";
     case RunState::stale: return "stale: " + reasons;

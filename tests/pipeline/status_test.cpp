@@ -65,6 +65,27 @@ TEST_F(StatusTest, ALockFileFromAnotherStoreSaysNewNotProgramChanged) {
   EXPECT_EQ(status_of("consolidate"), "missing: new in this store; config changed");
 }
 
+// A report reads every shear: its reasons name three runs of a list and
+// count the rest; `status -v` names them all.
+TEST_F(StatusTest, LongListsOfInputsAreShortenedAndNamedInFullOnRequest) {
+  EXPECT_EQ(listed({"a", "b", "c"}, 3), "a, b, c");
+  EXPECT_EQ(listed({"a", "b", "c", "d", "e"}, 3), "a, b, c and 2 more");
+  EXPECT_EQ(listed({}, 3), "");
+  for (const char* id : {"shear[p=300]", "shear[p=400]", "shear[p=500]"}) add(id, "shear", 3, {"consolidate"});
+  const Ids shears = {"shear[p=100]", "shear[p=200]", "shear[p=300]", "shear[p=400]", "shear[p=500]"};
+  add("report", "report", 7, shears);
+  EXPECT_EQ(status_of("report"), "waits for shear[p=100], shear[p=200], shear[p=300] and 2 more");
+  run();
+  set_config("consolidate", testing::fake_config(2.5));
+  run(1, {"pack", "consolidate", "shear"});
+  EXPECT_EQ(status_of("report"), "stale: 5 inputs changed: shear[p=100], shear[p=200], shear[p=300] and 2 more");
+  std::ostringstream out;
+  EXPECT_EQ(show_status(plan_, Workspace{store_root(), lookup()}, out, nullptr, /*in_full=*/true), 0);
+  EXPECT_TRUE(contains(out.str(), "stale: 5 inputs changed: shear[p=100], shear[p=200], shear[p=300], shear[p=400], "
+                                  "shear[p=500]\n"))
+      << out.str();
+}
+
 TEST_F(StatusTest, ConfigChangesFlattenNestedKeysAndCompareListsByText) {
   EXPECT_EQ(config_changes("a: {b: 1, c: [1, 2]}\nd: x\n", "a: {b: 2, c: [1, 3]}\ne: y\n"),
             (Ids{"a.b: 1 -> 2", "a.c: [1, 2] -> [1, 3]", "d: x -> (none)", "e: (none) -> y"}));
