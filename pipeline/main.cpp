@@ -11,6 +11,7 @@
 #include "pipeline/commands.hpp"
 #include "pipeline/job.hpp"
 #include "pipeline/plan.hpp"
+#include "pipeline/show_run.hpp"
 #include "pipeline/slurm_client.hpp"
 #include "pipeline/slurm_submit.hpp"
 #include "pipeline/status.hpp"
@@ -83,6 +84,12 @@ int main(int argc, char** argv) {
   add_common(job, true);
   job->add_option("RUN_ID", run_id, "the run's id, e.g. shear[f=0.2,p=100]")->required();
   job->group("");  // hidden from --help: jobs run it, not people
+  CLI::App* show = app.add_subcommand("show", "print what made one run: its program and version, key, output with "
+                                              "its data hash, store folder and files, resolved configuration, and "
+                                              "the same for each of its inputs, recursively");
+  add_common(show, true);
+  show->add_option("RUN_ID", run_id, "the run's id, e.g. shear[f=0.2,p=100] (`triax status FILE` lists them)")
+      ->required();
   CLI::App* graph = app.add_subcommand("graph", "print the runs and their inputs as Graphviz DOT");
   add_common(graph, false);
 
@@ -107,6 +114,7 @@ int main(int argc, char** argv) {
     }
     if (run->parsed()) return pipeline::run_pipeline(plan, workspace, jobs, targets, std::cerr);
     if (job->parsed()) return pipeline::run_job(plan, workspace, run_id, std::cerr);
+    if (show->parsed()) return pipeline::show_run(plan, workspace, run_id, std::cout);
     if (status->parsed()) return pipeline::show_status(plan, workspace, std::cout, nullptr, in_full);
     if (check->parsed()) return pipeline::check_pipeline(plan, workspace, std::cout);
     return pipeline::bless_pipeline(plan, workspace, targets, std::cout);

@@ -84,6 +84,7 @@ triax_test(pipeline_test
   pipeline/plan_test.cpp
   pipeline/slurm_test.cpp
   pipeline/status_test.cpp
+  pipeline/show_run_test.cpp
   pipeline/store_parts_test.cpp
 )
 

@@ -17,6 +17,7 @@ add_library(triax_pipeline
   plan_dot.cpp
   plan_expansion.cpp
   program_lookup.cpp
+  show_run.cpp
   run_key.cpp
   runs_file.cpp
   scalar_number.cpp
