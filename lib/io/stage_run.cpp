@@ -63,6 +63,16 @@ std::string file_hash(const std::string& path) {
   return hex(XXH3_64bits_digest(state.get()));
 }
 
+std::optional<double> available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  std::string unit;
+  while (in >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024.0;
+  return std::nullopt;
+}
+
 Provenance make_provenance(const std::string& program, const Config& config,
                            const std::vector<std::string>& input_paths) {
   Provenance provenance{program, TRIAX_VERSION, config.resolved_yaml(), {}};

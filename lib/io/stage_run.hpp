@@ -9,6 +9,7 @@
 //   OUT.checkpoint.h5  the interrupted run's checkpoint (checkpoint_file.hpp)
 //   OUT.run.yaml       the run record: host, threads, seconds, rates
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ std::string run_record_path_for(const std::string& out_path);
 // Hex XXH3-64 of the file's bytes, read in blocks. InputError naming the
 // file if it cannot be read.
 std::string file_hash(const std::string& path);
+
+// MemAvailable of /proc/meminfo, bytes; none where it cannot be read.
+std::optional<double> available_memory_bytes();
 
 // program_version is the build's `git describe` (fixed at configure time,
 // so reruns of one build hash equal); parameters the resolved YAML of the

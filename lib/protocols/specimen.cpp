@@ -205,7 +205,11 @@ double cubed_sum(const std::vector<double>& radii) {
 
 }  // namespace
 
-PlacedSpecimen place_random(const SpecimenSpec& s) {
+double pack_memory_estimate(std::int64_t particles) {
+  return 2048.0 * static_cast<double>(particles) + 64.0 * 1024 * 1024;
+}
+
+PlacedSpecimen place_random(const SpecimenSpec& s, const PlacementProgress& progress) {
   PlacedSpecimen out;
   out.counts = particle_counts(s);
   const SpecimenRadii radii = draw_radii(s, out.counts);
@@ -226,8 +230,11 @@ PlacedSpecimen place_random(const SpecimenSpec& s) {
   const double r_max = std::max(radii.coarse.front(), radii.fine.empty() ? 0.0 : radii.fine.front());
   std::mt19937_64 rng(s.seed);
   PlacementGrid grid(2 * r_max, static_cast<int>(side / (2 * r_max)) + 1);
+  const auto total = static_cast<std::int64_t>(radii.coarse.size() + radii.fine.size());
   const auto place = [&](const std::vector<double>& fraction_radii, dem::Fraction fraction) {
     for (const double r : fraction_radii) {
+      if (progress && static_cast<std::int64_t>(out.particles.size()) % kPlacementReport == 0)
+        progress(static_cast<std::int64_t>(out.particles.size()), total);
       for (int attempt = 0;; ++attempt) {
         if (attempt > 100000)
           throw InputError("specimen: could not place particle " + std::to_string(out.particles.size()) +
@@ -243,6 +250,7 @@ PlacedSpecimen place_random(const SpecimenSpec& s) {
   };
   place(radii.coarse, dem::Fraction::coarse);
   place(radii.fine, dem::Fraction::fine);
+  if (progress) progress(total, total);
   out.particles = spatially_ordered(std::move(out.particles), 2 * r_max);
   return out;
 }

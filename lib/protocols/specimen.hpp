@@ -2,6 +2,7 @@
 // A binary specimen's recipe (PHYSICS.md, Specimen) and the random,
 // overlap-free placement of its spheres in an enlarged cubic cell.
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "dem/particles.hpp"
@@ -59,9 +60,21 @@ struct PlacedSpecimen {
   ParticleCounts counts;
 };
 
+// Called every kPlacementReport spheres placed (and once at the end) with
+// the count placed and the total: a placement of millions of spheres takes
+// minutes, so it shows progress, and may throw to stop it.
+using PlacementProgress = std::function<void(std::int64_t placed, std::int64_t total)>;
+inline constexpr std::int64_t kPlacementReport = 1 << 16;
+
 // Random sequential placement without overlap (deterministic in the seed),
 // numbered in space order (below).
-PlacedSpecimen place_random(const SpecimenSpec& spec);
+PlacedSpecimen place_random(const SpecimenSpec& spec, const PlacementProgress& progress = {});
+
+// An upper estimate of a pack's memory for `particles` spheres, bytes:
+// measured 1.1 KiB per particle (16,474, f_c 5 %) and 1.8 KiB (14,169 equal
+// spheres: more neighbours each) at the peak, checkpoint copy included;
+// taken as 2 KiB plus 64 MiB for the program.
+double pack_memory_estimate(std::int64_t particles);
 
 // The particles renumbered along a Z-order curve over cells of size `cell`:
 // neighbours in space get nearby indices, so the step loop finds their data

@@ -167,9 +167,45 @@ dem::SystemState imported_specimen(const std::string& path, double max_overlap, 
   return state;
 }
 
+// A stop request (SIGINT, SIGTERM) while the spheres are placed.
+struct StoppedWhilePlacing {
+  std::int64_t placed = 0, total = 0;
+};
+
+// Refuses (exit 2) a specimen whose pack cannot fit in this machine's
+// memory, before any of it is allocated.
+void refuse_what_cannot_fit(const protocols::SpecimenSpec& spec) {
+  const protocols::ParticleCounts counts = protocols::particle_counts(spec);
+  const double need = protocols::pack_memory_estimate(counts.coarse + counts.fine);
+  const std::optional<double> available = io::available_memory_bytes();
+  if (!available || need <= *available) return;
+  std::ostringstream m;
+  m.precision(3);
+  m << "specimen: " << counts.coarse << " coarse + " << counts.fine << " fine particles need about " << need / 1073741824.0
+    << " GiB to pack (about 2 KiB a particle: state, neighbour list, checkpoint copy); this machine has "
+    << *available / 1073741824.0
+    << " GiB available (/proc/meminfo MemAvailable). Use fewer particles (specimen.coarse_count, "
+       "specimen.fine_count or specimen.cell_over_d_max)";
+  throw InputError(m.str());
+}
+
 dem::SystemState placed_specimen(const protocols::SpecimenSpec& spec, const dem::Material& material,
-                                 const dem::Numerics& numerics) {
-  protocols::PlacedSpecimen placed = protocols::place_random(spec);
+                                 const dem::Numerics& numerics, bool quiet) {
+  // Millions of spheres take minutes to place: show it, and stop on request.
+  const auto started = std::chrono::steady_clock::now();
+  auto last = started;
+  const auto progress = [&](std::int64_t placed, std::int64_t total) {
+    // Between the first and the last sphere only: a stop asked for before
+    // the run stops it after its first chunk of steps, as every stage's.
+    if (placed > 0 && placed < total && io::stop_requested()) throw StoppedWhilePlacing{placed, total};
+    const auto now = std::chrono::steady_clock::now();
+    if (quiet || placed == total || now - last < std::chrono::seconds(5)) return;
+    last = now;
+    std::fprintf(stderr, "%s: placing the spheres, %lld of %lld (%.1f %%) | %s so far\n", kProgram,
+                 static_cast<long long>(placed), static_cast<long long>(total), 100.0 * placed / total,
+                 io::format_duration(std::chrono::duration<double>(now - started).count()).c_str());
+  };
+  protocols::PlacedSpecimen placed = protocols::place_random(spec, progress);
   dem::SystemState state;
   state.particles = std::move(placed.particles);
   state.walls = placed.walls;
@@ -218,6 +254,8 @@ int run_pack_stage(const StageOptions& options) {
   const dem::Numerics numerics = io::read_numerics(config);
   config.require_all_used(other_sections({"specimen", "pack"}));
 
+  if (input.spec) refuse_what_cannot_fit(*input.spec);
+
   std::vector<std::string> input_paths;
   if (input.import_csv) input_paths.push_back(*input.import_csv);
   const io::Provenance provenance = io::make_provenance(kProgram, config, input_paths);
@@ -229,25 +267,34 @@ int run_pack_stage(const StageOptions& options) {
   // function of the spec, an import of the file its hash checks).
   const auto initial_specimen = [&] {
     return input.import_csv ? imported_specimen(*input.import_csv, input.import_max_overlap, material, numerics)
-                            : placed_specimen(*input.spec, material, numerics);
+                            : placed_specimen(*input.spec, material, numerics, options.quiet);
   };
   std::unique_ptr<protocols::PackProtocol> plain;
   std::unique_ptr<protocols::TargetVoidRatioPack> search;
   if (options.resume) io::check_resume(checkpoint_path, provenance);
-  if (input.target) {
-    search = options.resume ? std::make_unique<protocols::TargetVoidRatioPack>(
-                                  initial_specimen(), io::read_checkpoint(checkpoint_path), input.settings, *input.target)
-                            : std::make_unique<protocols::TargetVoidRatioPack>(initial_specimen(), input.settings,
-                                                                               *input.target);
-  } else {
-    plain = options.resume
-                ? std::make_unique<protocols::PackProtocol>(io::read_checkpoint(checkpoint_path), input.settings)
-                : std::make_unique<protocols::PackProtocol>(initial_specimen(), input.settings);
+  io::install_stop_handlers();
+  try {
+    if (input.target) {
+      search =
+          options.resume
+              ? std::make_unique<protocols::TargetVoidRatioPack>(
+                    initial_specimen(), io::read_checkpoint(checkpoint_path), input.settings, *input.target)
+              : std::make_unique<protocols::TargetVoidRatioPack>(initial_specimen(), input.settings, *input.target);
+    } else {
+      plain = options.resume
+                  ? std::make_unique<protocols::PackProtocol>(io::read_checkpoint(checkpoint_path), input.settings)
+                  : std::make_unique<protocols::PackProtocol>(initial_specimen(), input.settings);
+    }
+  } catch (const StoppedWhilePlacing& stop) {
+    std::fprintf(stderr,
+                 "%s: stopped while placing the spheres (%lld of %lld placed); nothing was written: the placement is "
+                 "a function of the specimen keys alone, so a rerun (without --resume) places them again\n",
+                 kProgram, static_cast<long long>(stop.placed), static_cast<long long>(stop.total));
+    return 3;
   }
   protocols::ResumableProtocol& protocol = search ? static_cast<protocols::ResumableProtocol&>(*search) : *plain;
   const std::uint64_t first_step = protocol.steps_taken();
 
-  io::install_stop_handlers();
   io::ProgressLine progress(kProgram, 5.0, !options.quiet);
   io::RunLoopOptions loop;
   loop.checkpoint_path = checkpoint_path;

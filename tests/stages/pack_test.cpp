@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@
 #include "io/stop_signal.hpp"
 #include "io/text_file.hpp"
 #include "io/xdmf_check.hpp"
+#include "protocols/specimen.hpp"
 
 namespace triax::stage {
 namespace {
@@ -223,6 +226,39 @@ TEST(PackStage, SettledVoidRatioRuleStopsWhereTheVoidRatioHolds) {
   }
   EXPECT_GT(pieces, 3);
   EXPECT_TRUE(bytes_of(resumed) == bytes_of(out)) << "resumed artifact differs from the uninterrupted one";
+}
+
+// 1e8 spheres need ~190 GiB: refused at once (exit 2) with the need and
+// what the machine has, before anything is placed or written.
+TEST(PackStage, ASpecimenTooLargeForThisMachineIsRefusedBeforePlacing) {
+  const std::optional<double> available = io::available_memory_bytes();
+  if (!available || *available > protocols::pack_memory_estimate(100000000))
+    GTEST_SKIP() << "this machine could hold 1e8 spheres";
+  const fs::path dir = test_dir("too_large");
+  const std::string out = (dir / "pack.h5").string();
+  const auto started = std::chrono::steady_clock::now();
+  const Outcome outcome = run_stage(options_for(out, {"specimen.coarse_count=100000000"}));
+  EXPECT_EQ(outcome.status, 2);
+  for (const char* part : {"100000000 coarse + 0 fine particles need about 191 GiB to pack", "GiB available",
+                           "/proc/meminfo MemAvailable", "specimen.coarse_count"})
+    EXPECT_NE(outcome.errors.find(part), std::string::npos) << part << "\n" << outcome.errors;
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(5)) << "refused before placing";
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// SIGINT while 70,000 spheres are placed: exit 3 with a message, nothing
+// written (the placement has no checkpoint: a rerun places them again).
+TEST(PackStage, AStopWhilePlacingExitsThreeAndWritesNothing) {
+  const fs::path dir = test_dir("stop_placing");
+  const std::string out = (dir / "pack.h5").string();
+  io::request_stop();
+  const Outcome outcome = run_stage(options_for(out, {"specimen.coarse_count=70000"}));
+  io::clear_stop_request();
+  EXPECT_EQ(outcome.status, 3) << outcome.errors;
+  EXPECT_NE(outcome.errors.find("stopped while placing the spheres (65536 of 70000 placed); nothing was written"),
+            std::string::npos)
+      << outcome.errors;
+  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 // The rule's keys: a window that is not a whole number of checks, a change
