@@ -7,13 +7,18 @@
 #
 #   bash pipeline/table3.sh [--jobs N] [--threads T] [--seed S] [--spread S]
 #                           [--work DIR] [--out CSV] [--only F,F,...]
+#                           [--set KEY=VALUE]...
+#
+# --set passes a key to every pack (e.g. pack.settle_window_steps=100000
+# for the settled-void-ratio rule); the runs table records which rule
+# ended each pack (stopped_by).
 #
 # Long (minutes to ~30 min a row on 2 cores): each pack checkpoints every 5
 # minutes into DIR (default .triax/table3) and a rerun resumes it; a row
 # whose artifact is already there is not packed again (delete it to redo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-jobs=1 threads=2 seed=1 spread=0 work=.triax/table3 out=golden/table3.csv only=""
+jobs=1 threads=2 seed=1 spread=0 work=.triax/table3 out=golden/table3.csv only="" sets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --jobs) jobs=$2; shift 2 ;;
@@ -23,6 +28,7 @@ while [ $# -gt 0 ]; do
     --work) work=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
+    --set) sets+=(--set "$2"); shift 2 ;;
     *) echo "table3.sh: unknown option $1 (see the comment at the top)" >&2; exit 2 ;;
   esac
 done
@@ -37,7 +43,7 @@ pack_row() {  # f coarse fine
   [ -f "$work/$name.checkpoint.h5" ] && resume=(--resume)
   "$bin/triax-pack" --config pipeline/presets/study.yaml --set "specimen.coarse_count=$2" \
     --set "specimen.fine_count=$3" --set "specimen.seed=$seed" --set "specimen.size_spread=$spread" \
-    --threads "$threads" --checkpoint-every 300 "${resume[@]}" --out "$h5" \
+    "${sets[@]}" --threads "$threads" --checkpoint-every 300 "${resume[@]}" --out "$h5" \
     >"$work/$name.out" 2>"$work/$name.log"
   # Wall time over every piece (a resumed run records only its own).
   awk '/^wall_seconds:/ {print $2}' "$work/${name}.run.yaml" >>"$work/$name.seconds"
@@ -68,13 +74,13 @@ value() { awk -v k="$1:" '$1 == k {print $2}' "$2"; }
 mv "$out.tmp" "$out"
 runs="${out%.csv}_runs.csv"
 {
-  echo "fines_content,particles,steps,wall_seconds,threads,particle_steps_per_second"
+  echo "fines_content,particles,steps,precompression_steps,stopped_by,wall_seconds,threads,particle_steps_per_second"
   while IFS=, read -r f total coarse fine e_paper; do
     n="$work/f${f}_s${seed}_spread${spread}"
     [ -f "$n.seconds" ] || continue
     s=$(awk '{t += $1} END {printf "%.1f", t}' "$n.seconds")
     st=$(awk '/^triax-pack: packed/ {print $(NF-1)}' "$n.out")
-    echo "$f,$total,$st,$s,$threads,$(awk -v n="$total" -v st="$st" -v s="$s" 'BEGIN {printf "%.3g", n * st / s}')"
+    echo "$f,$total,$st,$(value precompression_steps "$n.out"),$(value stopped_by "$n.out"),$s,$threads,$(awk -v n="$total" -v st="$st" -v s="$s" 'BEGIN {printf "%.3g", n * st / s}')"
   done <<<"$rows"
 } >"$runs.tmp"
 mv "$runs.tmp" "$runs"
