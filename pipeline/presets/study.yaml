@@ -39,6 +39,15 @@ specimen:
 pack:
   pressure_kpa: 10
   friction: 0
+  # The paper ends the pack at an unbalanced ratio of 1e-4. At its sizes
+  # the final stage holds e to 2e-5 for millions of steps while the ratio
+  # wanders at 2e-4 - 1.5e-3 (16,474 particles: not there after 2.1M steps
+  # at 10 kPa), so a stage also ends once e has stayed within 1e-4 for
+  # 100,000 steps with the ratio below 1e-3 (README, "The final stage's
+  # plateau"); e0 then differs from the strict rule's by < 1e-4 where both
+  # were measured. 0 restores the paper's rule alone.
+  settle_window_steps: 100000
+  settle_void_ratio_change: 1.0e-4
 consolidate:
   pressures_kpa: [10, 20, 50, 100, 200, 300, 400, 600, 800, 1000]
 shear:
