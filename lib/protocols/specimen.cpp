@@ -1,6 +1,7 @@
 #include "protocols/specimen.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <array>
 #include <functional>
 #include <cmath>
@@ -255,7 +256,19 @@ PlacedSpecimen place_random(const SpecimenSpec& s, const PlacementProgress& prog
   return out;
 }
 
-dem::ParticleSet spatially_ordered(dem::ParticleSet ps, double cell) {
+dem::ParticleSet spatially_ordered(dem::ParticleSet ps, double cell) { return reordered(ps, spatial_order(ps, cell)); }
+
+dem::ParticleSet reordered(const dem::ParticleSet& ps, const std::vector<std::size_t>& order) {
+  dem::ParticleSet sorted;
+  for (const std::size_t p : order) {
+    sorted.add(ps.position[p], ps.radius[p], ps.fraction[p]);
+    sorted.velocity.back() = ps.velocity[p];
+    sorted.angular_velocity.back() = ps.angular_velocity[p];
+  }
+  return sorted;
+}
+
+std::vector<std::size_t> spatial_order(const dem::ParticleSet& ps, double cell, bool ties_by_position) {
   // Morton (Z-order) code of each particle's cell: 21 bits per axis.
   const auto spread = [](std::uint64_t v) {
     v &= 0x1fffff;
@@ -276,14 +289,12 @@ dem::ParticleSet spatially_ordered(dem::ParticleSet ps, double cell) {
   }
   std::vector<std::size_t> order(ps.size());
   for (std::size_t p = 0; p < order.size(); ++p) order[p] = p;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return code[a] < code[b]; });
-  dem::ParticleSet sorted;
-  for (const std::size_t p : order) {
-    sorted.add(ps.position[p], ps.radius[p], ps.fraction[p]);
-    sorted.velocity.back() = ps.velocity[p];
-    sorted.angular_velocity.back() = ps.angular_velocity[p];
-  }
-  return sorted;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (code[a] != code[b] || !ties_by_position) return code[a] < code[b];
+    const dem::Vec3 &x = ps.position[a], &y = ps.position[b];
+    return std::tie(x[0], x[1], x[2]) < std::tie(y[0], y[1], y[2]);
+  });
+  return order;
 }
 
 }  // namespace triax::protocols

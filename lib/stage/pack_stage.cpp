@@ -137,8 +137,19 @@ PackInput read_pack_input(io::Config& config) {
   return in;
 }
 
-// The imported spheres between walls at their bounding box, after refusing
-// overlaps beyond the tolerance.
+// The order the imported spheres are stepped in: along a Z-order curve, as
+// placed specimens are (a file's own order can make two threads slower than
+// one: issue 14's measurement); entry k is the file row of particle k. A
+// pure function of the spheres, not of their order in the file (ties go by
+// position), so a shuffled file packs to the same bits, and a resumed run
+// finds the same order.
+std::vector<std::size_t> import_order(const dem::ParticleSet& file_order) {
+  const double r_max = *std::max_element(file_order.radius.begin(), file_order.radius.end());
+  return protocols::spatial_order(file_order, 2 * r_max, /*ties_by_position=*/true);
+}
+
+// The imported spheres (in import_order) between walls at their bounding
+// box, after refusing overlaps beyond the tolerance.
 dem::SystemState imported_specimen(const std::string& path, double max_overlap, const dem::Material& material,
                                    const dem::Numerics& numerics) {
   dem::ParticleSet particles = io::read_sphere_csv(path);
@@ -161,7 +172,7 @@ dem::SystemState imported_specimen(const std::string& path, double max_overlap, 
   }
   dem::SystemState state;
   state.walls = protocols::bounding_box_walls(particles);
-  state.particles = std::move(particles);
+  state.particles = protocols::reordered(particles, import_order(particles));
   state.material = material;
   state.numerics = numerics;
   return state;
@@ -360,6 +371,13 @@ int run_pack_stage(const StageOptions& options) {
   writer.set_attribute("/", "timestep", system.timestep());
   writer.set_attribute("/", "density_scale", system.numerics().density_scale);
   writer.set_attribute("/", "specimen_source", input.import_csv ? "import" : "random");
+  if (input.import_csv) {
+    // The user's numbering survives the reordering: particle k was row
+    // import_row[k] (0-based, header not counted) of the file.
+    const std::vector<std::size_t> order = import_order(io::read_sphere_csv(*input.import_csv));
+    writer.write_int32s("/particles/import_row", {order.size()}, std::vector<std::int32_t>(order.begin(), order.end()),
+                        "1");
+  }
   // The ParaView view once the artifact is complete, before it is moved into
   // place (as triax-micro does): a reader that finds OUT finds OUT.xdmf.
   io::write_xdmf_beside(options.out, io::state_xdmf_grids("root", "/", packed));

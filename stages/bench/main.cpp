@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/stage_cli.hpp"
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "io/engine_config.hpp"
 #include "io/program.hpp"
 #include "io/sphere_csv.hpp"
+#include "protocols/specimen.hpp"
 #include "protocols/throughput_benchmark.hpp"
 
 namespace {
@@ -52,6 +54,10 @@ int main(int argc, char** argv) {
   app.add_option("--import-csv", import_csv, "step these spheres (columns x,y,z,r in m) instead of packing");
   app.add_option("--box", box, "with --import-csv: wall planes xmin,xmax,ymin,ymax,zmin,zmax in m");
   app.add_option("--export-csv", export_csv, "write the packed spheres (to reuse, or to feed other codes)");
+  bool keep_file_order = false;
+  app.add_flag("--keep-file-order", keep_file_order,
+               "with --import-csv: step the spheres in the file's order, not renumbered along a Z-order curve as "
+               "triax-pack does (to measure what the order costs)");
   app.add_option("--config", config_path, "YAML configuration (material.*, numerics.*)");
   app.add_option("--set", sets, "KEY=VALUE override, repeatable");
   return triax::stage::parse_and_run(app, argc, argv, [&] { return triax::io::run_program("triax-bench", [&] {
@@ -69,6 +75,10 @@ int main(int argc, char** argv) {
       if (!box) throw InputError("--import-csv needs --box xmin,xmax,ymin,ymax,zmin,zmax");
       ps = io::read_sphere_csv(*import_csv);
       walls = parse_box(*box);
+      if (!keep_file_order && ps.size() > 0) {
+        const double r_max = *std::max_element(ps.radius.begin(), ps.radius.end());
+        ps = protocols::reordered(ps, protocols::spatial_order(ps, 2 * r_max, /*ties_by_position=*/true));
+      }
     } else {
       const auto packed = protocols::pack_benchmark_case(
           case_name, particles, pressure, material, numerics, seed,

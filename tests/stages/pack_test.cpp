@@ -446,6 +446,57 @@ TEST(PackStage, ImportedEquilibratedSpecimenBarelyChanges) {
   EXPECT_LT(root_count(out, "pack_steps"), root_count(reference_run(), "pack_steps") / 2);
 }
 
+std::vector<std::int32_t> import_rows(const std::string& path) {
+  const io::hdf5::Id file = open_file(path);
+  const io::hdf5::Id set(io::hdf5::check(H5Dopen2(file.get(), "/particles/import_row", H5P_DEFAULT), "open"),
+                         H5Dclose);
+  std::vector<std::int32_t> rows(io::hdf5::dataset_shape(set.get()).at(0));
+  io::hdf5::read_all(set.get(), H5T_NATIVE_INT32, rows.data());
+  return rows;
+}
+
+// An imported specimen is stepped in Z-order, whatever the file's order (a
+// file's own order made two threads slower than one), and the user's
+// numbering survives as /particles/import_row: particle k is file row
+// import_row[k]. The same spheres in reversed rows pack to the same bits.
+TEST(PackStage, AnImportIsSteppedInSpaceOrderAndKeepsItsFileRows) {
+  const fs::path dir = test_dir("import_order");
+  dem::ParticleSet spheres = io::read_state(reference_run()).particles;
+  const std::string csv = (dir / "spheres.csv").string(), reversed_csv = (dir / "reversed.csv").string();
+  io::write_sphere_csv(csv, spheres);
+  dem::ParticleSet reversed;
+  for (std::size_t k = spheres.size(); k-- > 0;) reversed.add(spheres.position[k], spheres.radius[k], spheres.fraction[k]);
+  io::write_sphere_csv(reversed_csv, reversed);
+  const std::vector<std::string> loose = {"pack.unbalanced_ratio_limit=1e-2", "pack.precompression_factor=1"};
+  const std::string out = (dir / "pack.h5").string(), reversed_out = (dir / "reversed.h5").string();
+  std::vector<std::string> sets = loose, reversed_sets = loose;
+  sets.push_back("specimen.import_csv=" + csv);
+  reversed_sets.push_back("specimen.import_csv=" + reversed_csv);
+  ASSERT_EQ(run_stage(options_for(out, sets)).status, 0);
+  ASSERT_EQ(run_stage(options_for(reversed_out, reversed_sets)).status, 0);
+
+  const dem::ParticleSet file = io::read_sphere_csv(csv);
+  const dem::SystemState state = io::read_state(out);
+  const std::vector<std::int32_t> rows = import_rows(out);
+  ASSERT_EQ(rows.size(), file.size());
+  std::vector<std::int32_t> sorted = rows;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], static_cast<std::int32_t>(k)) << "a permutation";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(state.particles.radius[k], file.radius[rows[k]]) << k;
+    EXPECT_EQ(state.particles.fraction[k], file.fraction[rows[k]]) << k;
+  }
+  // Space order: the file's order is not it (the reference was packed and moved since it was ordered).
+  EXPECT_NE(rows, sorted);
+
+  const dem::SystemState other = io::read_state(reversed_out);
+  EXPECT_TRUE(other.particles.position == state.particles.position) << "the reversed file packs to other bits";
+  EXPECT_TRUE(other.walls.position == state.walls.position);
+  const std::vector<std::int32_t> reversed_rows = import_rows(reversed_out);
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    EXPECT_EQ(reversed_rows[k], static_cast<std::int32_t>(rows.size()) - 1 - rows[k]) << k;
+}
+
 // The band of void ratios for frictionless equal spheres packed in a walled
 // cube, as a function of N (a wall-layer correction of the bulk value):
 // the bulk random close packing solid fraction phi_b of frictionless spheres
