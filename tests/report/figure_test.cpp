@@ -201,7 +201,12 @@ TEST(GnuplotScript, AStrainAxisEndsAtTheRoundNumberTheDataReach) {
     Figure f;
     f.name = "fig14_strain";
     f.title = "strain";
-    for (std::size_t k = 0; k < panels; ++k) f.panels.push_back(Panel{Axis{"axial strain (%)"}, Axis{"q/p"}});
+    for (std::size_t k = 0; k < panels; ++k) {
+      Panel panel;
+      panel.x.label = "axial strain (%)";
+      panel.y.label = "q/p";
+      f.panels.push_back(panel);
+    }
     Series s;
     s.title = "curve";
     s.x = {0, 5, 10, 20.00004};
