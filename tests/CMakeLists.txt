@@ -64,6 +64,7 @@ triax_test(stage_test
   stages/micro_stage_test.cpp
   stages/fit_stage_test.cpp
   stages/pack_test.cpp
+  stages/bench_test.cpp
   stages/pack_specimen_test.cpp
   stages/output_safety_test.cpp
   stages/shear_test.cpp

@@ -1,6 +1,7 @@
 # lib/stage: what each stage executable does, behind its thin main: read the
 # config, run the protocol with progress and checkpoints, write the artifact.
 add_library(triax_stage
+  bench_stage.cpp
   consolidate_stage.cpp
   micro_stage.cpp
   fit_stage.cpp

@@ -1,0 +1,94 @@
+#include "stage/bench_stage.hpp"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "dem/input_error.hpp"
+#include "dem/measurements.hpp"
+#include "io/config.hpp"
+#include "io/content_hash.hpp"
+#include "io/engine_config.hpp"
+#include "io/program.hpp"
+#include "io/sphere_csv.hpp"
+#include "protocols/specimen.hpp"
+#include "protocols/throughput_benchmark.hpp"
+
+namespace triax::stage {
+namespace {
+
+dem::Walls parse_box(const std::string& text) {
+  std::stringstream in(text);
+  std::array<double, 6> v{};
+  char comma = ',';
+  for (int k = 0; k < 6; ++k)
+    if (!(in >> v[k]) || (k < 5 && !(in >> comma && comma == ',')))
+      throw InputError("--box = '" + text + "' must be six numbers xmin,xmax,ymin,ymax,zmin,zmax (m)");
+  dem::Walls walls;
+  for (int w = 0; w < 6; ++w) walls.position[w] = v[w];
+  return walls;
+}
+
+}  // namespace
+
+int run_bench_stage(const BenchOptions& options) {
+  const int used = io::use_threads(options.threads);
+  io::Config config = io::load_config(options.config_path, options.sets);
+  const dem::Material material = io::read_material(config);
+  const dem::Numerics numerics = io::read_numerics(config);
+  config.require_all_used();
+  const double pressure = options.pressure_kpa * io::pa_per_kpa;
+
+  dem::ParticleSet ps;
+  dem::Walls walls;
+  if (options.import_csv) {
+    if (!options.box) throw InputError("--import-csv needs --box xmin,xmax,ymin,ymax,zmin,zmax");
+    ps = io::read_sphere_csv(*options.import_csv);
+    walls = parse_box(*options.box);
+    if (!options.keep_file_order && ps.size() > 0) {
+      const double r_max = *std::max_element(ps.radius.begin(), ps.radius.end());
+      ps = protocols::reordered(ps, protocols::spatial_order(ps, 2 * r_max, /*ties_by_position=*/true));
+    }
+  } else {
+    const auto packed = protocols::pack_benchmark_case(
+        options.case_name, options.particles, pressure, material, numerics, options.seed,
+        [](std::uint64_t s, double ubf, double stress) {
+          std::fprintf(stderr, "packing: step %llu, unbalanced ratio %.2e, wall stress %.1f kPa\n",
+                       static_cast<unsigned long long>(s), ubf, stress / 1e3);
+        });
+    if (!packed.converged) std::cerr << "triax-bench: warning: packing did not reach equilibrium\n";
+    std::cout << "packing_steps: " << packed.packing_steps << "\n";
+    ps = packed.particles;
+    walls = packed.walls;
+  }
+  if (options.export_csv) io::write_sphere_csv(*options.export_csv, ps);
+  dem::System system(ps, walls, material, numerics);
+  std::printf("box: %.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", walls.position[0], walls.position[1], walls.position[2],
+              walls.position[3], walls.position[4], walls.position[5]);
+  const auto r = protocols::time_stepping(system, options.steps, pressure);
+
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("case: %s\nparticles: %llu\nthreads: %d\nsteps: %llu\ntimestep_s: %.6e\n",
+              options.import_csv ? "import" : options.case_name.c_str(), static_cast<unsigned long long>(r.particles),
+              used, static_cast<unsigned long long>(r.steps), r.timestep);
+  std::printf("cpu_seconds: %.4f\nparticle_steps_per_cpu_second: %.6e\n", r.cpu_seconds,
+              static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.cpu_seconds);
+  std::printf("seconds: %.4f\ncontacts_per_particle: %.3f\ncandidate_pairs_per_particle: %.3f\n", r.seconds,
+              r.contacts_per_particle, r.candidates_per_particle);
+  std::printf("neighbour_rebuilds: %llu\nrebuild_us_per_particle: %.4f\ncoarse_grid_rebuild_us_per_particle: %.4f\n",
+              static_cast<unsigned long long>(r.neighbour_rebuilds), r.rebuild_seconds_per_particle * 1e6,
+              r.coarse_grid_rebuild_seconds_per_particle * 1e6);
+  std::printf("mean_wall_stress_kpa: %.3f\nunbalanced_force_ratio: %.3e\n",
+              dem::wall_invariants(system.walls()).p / 1e3, dem::unbalanced_force_ratio(system));
+  std::printf("peak_memory_mib: %.1f\nstate_hash: %s\nparticle_steps_per_second: %.6e\n",
+              static_cast<double>(usage.ru_maxrss) / 1024.0, io::hex(io::motion_state_hash(system.particles())).c_str(),
+              r.particle_steps_per_second);
+  return 0;
+}
+
+}  // namespace triax::stage
