@@ -10,6 +10,7 @@ endfunction()
 set(TRIAX_TEST_LIBS triax_dem)
 triax_test(dem_test
   dem/contact_law_test.cpp
+  dem/step_forces_test.cpp
   dem/collision_test.cpp
   dem/energy_test.cpp
   dem/neighbour_search_test.cpp

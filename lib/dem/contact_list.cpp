@@ -19,10 +19,9 @@ void ContactList::rebuild(std::vector<Pair> new_pairs, std::size_t particle_coun
   shear_force = std::move(carried);
   const std::size_t m = pair_.size();
   force_on_j.assign(m, Vec3::Zero());
-  n_cross_fs.assign(m, Vec3::Zero());
-  lever_i.assign(m, 0.0);
-  lever_j.assign(m, 0.0);
-  touching.assign(m, 0);
+  torque_terms.assign(m, TorqueTerms{Vec3::Zero(), Vec3::Zero()});
+  touching.resize(m);
+  for (std::size_t k = 0; k < m; ++k) touching[k] = shear_force[k] != Vec3::Zero();
 
   first_as_i.assign(particle_count + 1, 0);
   as_j_offset.assign(particle_count + 1, 0);
@@ -54,9 +53,10 @@ std::size_t ContactList::restore_history(const std::vector<Pair>& pairs,
   std::size_t k = 0;
   for (std::size_t s = 0; s < pairs.size(); ++s) {
     while (k < pair_.size() && key_less(pair_[k], pairs[s])) ++k;
-    if (k < pair_.size() && pair_[k] == pairs[s])
+    if (k < pair_.size() && pair_[k] == pairs[s]) {
       shear_force[k] = shear[s];
-    else
+      touching[k] = 1;
+    } else
       ++missing;
   }
   return missing;

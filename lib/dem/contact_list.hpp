@@ -25,12 +25,20 @@ class ContactList {
   const std::vector<Pair>& pairs() const { return pair_; }
 
   // History, and what the last force evaluation wrote (one writer per pair;
-  // zero for pairs that do not touch).
-  std::vector<Vec3> shear_force;
-  std::vector<Vec3> force_on_j;
-  std::vector<Vec3> n_cross_fs;
-  std::vector<double> lever_i;
-  std::vector<double> lever_j;
+  // zero for pairs that do not touch). The torque terms are lever
+  // (n x f_s), which the gather subtracts from each side's torque; they sit
+  // side by side because the gather reads them together, apart from the
+  // forces because a frictionless step reads the forces only.
+  struct TorqueTerms {
+    Vec3 i;  // lever_i (n x f_s), N m
+    Vec3 j;  // lever_j (n x f_s), N m
+  };
+  std::vector<Vec3> shear_force;  // the tangential force on j, N
+  std::vector<Vec3> force_on_j;   // exerted by i on j, N
+  std::vector<TorqueTerms> torque_terms;
+  // 1 where the last force evaluation found the pair touching, or where a
+  // rebuild or restore gave it a history; 0 promises zero history and zero
+  // results, so a pair that stays apart costs no writes.
   std::vector<std::uint8_t> touching;
 
   std::vector<double> normal_stiffness;  // kn = k_i k_j / (k_i + k_j), fixed per pair

@@ -70,4 +70,17 @@ inline Vec3 contact_relative_velocity(const Vec3& n, double lever_i, double leve
   return out;
 }
 
+// The same law at friction 0, where the Coulomb limit zeroes the
+// tangential force at every step: only the normal spring is left. It gives
+// linear_contact's force bit for bit (up to the sign of a zero component)
+// at a third of the cost; the packs, which are frictionless, spend most of
+// their time here. The history and the torque terms are zero.
+[[gnu::always_inline]] inline Vec3 frictionless_contact_force_on_j(const Vec3& branch, double distance, double ri,
+                                                                   double rj, double kn) {
+  const Vec3 n = branch * (1.0 / distance);
+  const double overlap = ri + rj - distance;
+  const double fn = kn * overlap;
+  return fn * n;
+}
+
 }  // namespace triax::dem

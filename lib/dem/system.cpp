@@ -184,6 +184,7 @@ void System::rebuild_neighbours() {
   ++rebuilds_;
 }
 
+template <bool Frictionless>
 void System::evaluate_pair_forces() {
   const Vec3* x = particles_.position.data();
   const Vec3* v = particles_.velocity.data();
@@ -201,26 +202,38 @@ void System::evaluate_pair_forces() {
     const double dist2 = branch.squaredNorm();
     const double rsum = r[i] + r[j];
     if (dist2 >= rsum * rsum) {
-      // Apart: the contact and its history end.
-      c.touching[k] = 0;
-      c.shear_force[k].setZero();
-      c.force_on_j[k].setZero();
-      c.n_cross_fs[k].setZero();
+      // Apart: the contact and its history end (nothing to clear if it
+      // already had neither).
+      if (c.touching[k]) {
+        c.touching[k] = 0;
+        c.shear_force[k].setZero();
+        c.force_on_j[k].setZero();
+        c.torque_terms[k] = ContactList::TorqueTerms{Vec3::Zero(), Vec3::Zero()};
+      }
       continue;
     }
-    const double kn = c.normal_stiffness[k];  // ks = kn (stiffness ratio 1)
-    const ContactResult res = linear_contact(branch, std::sqrt(dist2), r[i], r[j], kn, kn, mu, dt,
-                                             v[i], v[j], w[i], w[j], c.shear_force[k]);
     c.touching[k] = 1;
-    c.force_on_j[k] = res.force_on_j;
-    c.n_cross_fs[k] = res.n_cross_fs;
-    c.lever_i[k] = res.lever_i;
-    c.lever_j[k] = res.lever_j;
+    const double kn = c.normal_stiffness[k];  // ks = kn (stiffness ratio 1)
+    if constexpr (Frictionless) {
+      c.shear_force[k].setZero();
+      // The torque terms are left as they are: the frictionless gather
+      // does not read them, and a frictional step rewrites every touching
+      // pair's before its gather.
+      c.force_on_j[k] = frictionless_contact_force_on_j(branch, std::sqrt(dist2), r[i], r[j], kn);
+    } else {
+      const ContactResult res = linear_contact(branch, std::sqrt(dist2), r[i], r[j], kn, kn, mu, dt,
+                                               v[i], v[j], w[i], w[j], c.shear_force[k]);
+      c.force_on_j[k] = res.force_on_j;
+      c.torque_terms[k] = ContactList::TorqueTerms{res.lever_i * res.n_cross_fs, res.lever_j * res.n_cross_fs};
+    }
   }
 }
 
+template <bool Frictionless>
 void System::gather_forces() {
   const ContactList& c = contacts_;
+  const Vec3* fj = c.force_on_j.data();
+  const ContactList::TorqueTerms* tt = c.torque_terms.data();
   const auto n = static_cast<std::int64_t>(particles_.size());
 #pragma omp parallel for schedule(static) if (n >= kParallelMinimum)
   for (std::int64_t p = 0; p < n; ++p) {
@@ -228,12 +241,12 @@ void System::gather_forces() {
     // Partners below p (p is the pair's j), then above (p is its i).
     for (std::int64_t e = c.as_j_offset[p]; e < c.as_j_offset[p + 1]; ++e) {
       const std::int64_t k = c.as_j[e];
-      f += c.force_on_j[k];
-      t -= c.lever_j[k] * c.n_cross_fs[k];
+      f += fj[k];
+      if constexpr (!Frictionless) t -= tt[k].j;
     }
     for (std::int64_t k = c.first_as_i[p]; k < c.first_as_i[p + 1]; ++k) {
-      f -= c.force_on_j[k];
-      t -= c.lever_i[k] * c.n_cross_fs[k];
+      f -= fj[k];
+      if constexpr (!Frictionless) t -= tt[k].i;
     }
     force_[p] = f;
     torque_[p] = t;
@@ -265,6 +278,7 @@ void System::evaluate_wall_forces() {
   }
 }
 
+template <bool Frictionless>
 void System::integrate() {
   const auto n = static_cast<std::int64_t>(particles_.size());
   const double alpha = material_.damping;
@@ -278,7 +292,8 @@ void System::integrate() {
     const double im = inv_mass_[p] * dt, ii = inv_inertia_[p] * dt;
     for (int d = 0; d < 3; ++d) {
       v[p][d] += damped(force_[p][d], v[p][d], alpha) * im;
-      w[p][d] += damped(torque_[p][d], w[p][d], alpha) * ii;
+      // Without friction the torque is zero and leaves the spin as it is.
+      if constexpr (!Frictionless) w[p][d] += damped(torque_[p][d], w[p][d], alpha) * ii;
     }
     x[p] += v[p] * dt;
     max_speed2 = std::max(max_speed2, v[p].squaredNorm());
@@ -316,10 +331,17 @@ void System::move_walls() {
 
 void System::step() {
   if (skin_used_up()) rebuild_neighbours();
-  evaluate_pair_forces();
-  gather_forces();
-  evaluate_wall_forces();
-  integrate();
+  if (material_.friction == 0.0) {
+    evaluate_pair_forces<true>();
+    gather_forces<true>();
+    evaluate_wall_forces();
+    integrate<true>();
+  } else {
+    evaluate_pair_forces<false>();
+    gather_forces<false>();
+    evaluate_wall_forces();
+    integrate<false>();
+  }
   update_servos();
   move_walls();
   time_ += dt_;

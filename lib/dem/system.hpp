@@ -73,9 +73,14 @@ class System {
   void derive_particle_properties();
   bool skin_used_up() const;
   void rebuild_neighbours();
+  // At friction 0 the tangential law, the torques and the spins drop out
+  // (the same bits, a fraction of the work).
+  template <bool Frictionless>
   void evaluate_pair_forces();
+  template <bool Frictionless>
   void gather_forces();
   void evaluate_wall_forces();
+  template <bool Frictionless>
   void integrate();
   void update_servos();
   void move_walls();
