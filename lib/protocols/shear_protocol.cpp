@@ -140,6 +140,12 @@ const std::vector<std::string>& ShearProtocol::history_units() {
   return units;
 }
 
+double scheduled_strain_rate(const std::vector<double>& pressures_kpa, const std::vector<double>& rates, double p_kpa) {
+  std::size_t k = 0;
+  while (k + 1 < pressures_kpa.size() && pressures_kpa[k + 1] <= p_kpa) ++k;
+  return rates[k];
+}
+
 ShearProtocol::ShearProtocol(const dem::SystemState& start, const ShearSettings& settings) : settings_(settings) {
   validate(settings_);
   system_ = std::make_unique<dem::System>(start);

@@ -82,6 +82,16 @@ struct ShearSettings {
 // refuses bad config values first, with the key's name).
 void validate(const ShearSettings& settings);
 
+// The study's Table 4: the strain rate (1/s) from each confining pressure
+// (kPa) up.
+inline const std::vector<double> kTable4PressuresKpa = {10, 20, 50, 100};
+inline const std::vector<double> kTable4StrainRates = {0.08, 0.25, 0.5, 1.0};
+
+// The rate of the schedule's last pressure at or below p_kpa (the first
+// one's below the schedule). The lists are as long, at least 1, pressures
+// increasing (the stage checks them).
+double scheduled_strain_rate(const std::vector<double>& pressures_kpa, const std::vector<double>& rates, double p_kpa);
+
 // "axial_strain_0.05": the /states name of a state recorded at a strain.
 std::string state_name_for_strain(double strain);
 

@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "dem/input_error.hpp"
+#include "dem/measurements.hpp"
 #include "protocols/isotropic_compression.hpp"
+#include "protocols/shear_protocol.hpp"
 #include "protocols/specimen.hpp"
 
 namespace triax::protocols {
@@ -47,24 +49,38 @@ double r_min_of(const dem::System& s) {
 
 }  // namespace
 
-PackedCase pack_benchmark_case(const std::string& case_name, std::int64_t particles, double pressure,
-                               const dem::Material& material, const dem::Numerics& numerics,
-                               std::uint64_t seed,
-                               const std::function<void(std::uint64_t, double, double)>& progress) {
+namespace {
+
+SpecimenSpec benchmark_mixture(const std::string& mixture, std::int64_t particles, std::uint64_t seed) {
   SpecimenSpec spec;
   spec.seed = seed;
-  if (case_name == "mono") {
+  if (mixture == "mono") {
     spec.fines_content = 0.0;
     spec.coarse_count = particles;
-  } else if (case_name == "binary") {
+  } else if (mixture == "binary") {
     // f = 0.2 at R = 4: N_f / N_c = f / (1 - f) R^3 = 16.
     spec.fines_content = 0.2;
     spec.size_ratio = 4.0;
     spec.coarse_count = std::max<std::int64_t>(1, std::llround(static_cast<double>(particles) / 17.0));
   } else {
-    throw InputError("--case = '" + case_name + "' is not a benchmark case; allowed: mono, binary");
+    throw InputError("mixture '" + mixture + "' is not a benchmark mixture; allowed: mono, binary");
   }
-  PlacedSpecimen placed = place_random(spec);
+  return spec;
+}
+
+PackedCase at_rest(const dem::System& system, std::uint64_t steps, bool converged) {
+  PackedCase out{system.particles(), system.walls(), steps, converged};
+  for (auto& v : out.particles.velocity) v.setZero();
+  for (auto& w : out.particles.angular_velocity) w.setZero();
+  return out;
+}
+
+}  // namespace
+
+PackedCase pack_benchmark_case(const std::string& mixture, std::int64_t particles, double pressure,
+                               const dem::Material& material, const dem::Numerics& numerics,
+                               std::uint64_t seed, const PackingProgress& progress) {
+  PlacedSpecimen placed = place_random(benchmark_mixture(mixture, particles, seed));
   dem::Material frictionless = material;
   frictionless.friction = 0.0;
   dem::System system(placed.particles, placed.walls, frictionless, numerics);
@@ -79,39 +95,95 @@ PackedCase pack_benchmark_case(const std::string& case_name, std::int64_t partic
   const CompressionResult r = compress_isotropically(system, settings, [&](const CompressionProgress& p) {
     if (progress) progress(p.steps, p.unbalanced_ratio, p.mean_stress);
   });
-  PackedCase out{system.particles(), system.walls(), r.last.steps, r.converged};
-  for (auto& v : out.particles.velocity) v.setZero();
-  for (auto& w : out.particles.angular_velocity) w.setZero();
-  return out;
+  return at_rest(system, r.last.steps, r.converged);
 }
 
-ThroughputResult time_stepping(dem::System& system, std::uint64_t steps, double pressure) {
-  for (auto& c : system.walls().control) c = dem::WallControl{true, pressure, 0.5, 1e-3 * r_min_of(system) / system.timestep()};
+PackedCase compress_benchmark_case(const std::string& mixture, std::int64_t particles, double pressure,
+                                   const dem::Material& material, const dem::Numerics& numerics,
+                                   std::uint64_t seed, const PackingProgress& progress) {
+  PlacedSpecimen placed = place_random(benchmark_mixture(mixture, particles, seed));
+  dem::Material frictionless = material;
+  frictionless.friction = 0.0;
+  dem::System system(placed.particles, placed.walls, frictionless, numerics);
+  // triax-pack's servo (gain 0.5, speed cap 1e-3 r_min a step).
+  for (auto& c : system.walls().control)
+    c = dem::WallControl{true, pressure, 0.5, 1e-3 * r_min_of(system) / system.timestep()};
+  constexpr std::uint64_t kChunk = 200, kMaxSteps = 2000000;
+  std::uint64_t steps = 0;
+  double mean = 0.0;
+  while (steps < kMaxSteps) {
+    system.run(kChunk);
+    steps += kChunk;
+    mean = 0.0;
+    for (int w = 0; w < dem::kWallCount; ++w) mean += system.walls().stress(w) / dem::kWallCount;
+    if (progress && steps % 20000 == 0) progress(steps, NAN, mean);
+    if (mean >= pressure) break;
+  }
+  // Keep the velocities: the timed steps continue the compression.
+  return PackedCase{system.particles(), system.walls(), steps, mean >= pressure};
+}
+
+namespace {
+
+// Times `run` (`steps` steps of a system that has rebuilt its neighbour
+// list `rebuilds()` times so far), then measures `system` after it.
+ThroughputResult timed(std::uint64_t steps, const std::function<void()>& run, const dem::System& system,
+                       const std::function<std::uint64_t()>& rebuilds) {
   ThroughputResult out;
   out.particles = system.particles().size();
   out.steps = steps;
   out.timestep = system.timestep();
-  const std::uint64_t rebuilds_before = system.neighbour_rebuilds();
+  const std::uint64_t rebuilds_before = rebuilds();
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
-  system.run(steps);
+  run();
   out.seconds = seconds_since(start);
   out.cpu_seconds = process_cpu_seconds() - cpu_start;
   out.particle_steps_per_second = static_cast<double>(out.particles) * static_cast<double>(steps) / out.seconds;
-  out.neighbour_rebuilds = system.neighbour_rebuilds() - rebuilds_before;
+  out.neighbour_rebuilds = rebuilds() - rebuilds_before;
+  return out;
+}
 
+void measure_contacts(const dem::System& system, ThroughputResult& out) {
   const auto& c = system.contacts();
   std::size_t touching = 0;
   for (auto t : c.touching) touching += t;
   const double n = static_cast<double>(out.particles);
   out.contacts_per_particle = 2.0 * static_cast<double>(touching) / n;
   out.candidates_per_particle = static_cast<double>(c.size()) / n;
+  out.unbalanced_ratio = dem::unbalanced_force_ratio(system);
+  out.mean_wall_stress = dem::wall_invariants(system.walls()).p;
   const auto& radius = system.particles().radius;
   const double r_max = *std::max_element(radius.begin(), radius.end());
   const double r_min = r_min_of(system);
   out.rebuild_seconds_per_particle = time_one_search(system, 0.0);
   out.coarse_grid_rebuild_seconds_per_particle =
       time_one_search(system, 2.0 * r_max + system.numerics().neighbour_skin * r_min);
+}
+
+}  // namespace
+
+ThroughputResult time_stepping(dem::System& system, std::uint64_t steps, double pressure) {
+  for (auto& c : system.walls().control) c = dem::WallControl{true, pressure, 0.5, 1e-3 * r_min_of(system) / system.timestep()};
+  ThroughputResult out = timed(steps, [&] { system.run(steps); }, system, [&] { return system.neighbour_rebuilds(); });
+  measure_contacts(system, out);
+  return out;
+}
+
+ThroughputResult time_shear(const dem::SystemState& start, std::uint64_t steps, double pressure,
+                            double strain_rate, dem::SystemState& end) {
+  ShearSettings settings;
+  settings.confining_pressure = pressure;
+  settings.strain_rate = strain_rate;
+  ShearProtocol shear(start, settings);
+  if (shear.total_steps() < steps)
+    throw InputError("--steps = " + std::to_string(steps) + " is more than the shear to " +
+                     std::to_string(settings.final_axial_strain) + " axial strain takes (" +
+                     std::to_string(shear.total_steps()) + " steps at this rate)");
+  ThroughputResult out = timed(steps, [&] { shear.advance(steps); }, shear.system(),
+                               [&] { return shear.system().neighbour_rebuilds(); });
+  measure_contacts(shear.system(), out);
+  end = shear.system().state();
   return out;
 }
 

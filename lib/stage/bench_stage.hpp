@@ -1,8 +1,9 @@
 #pragma once
-// triax-bench behind its main: particle-steps per second of the engine on a
-// dense confined packing (README, "triax-bench"). Packs the case (untimed)
-// or imports spheres, then times only the stepping, and prints `key: value`
-// lines ending with state_hash and particle_steps_per_second.
+// triax-bench behind its main: particle-steps per second of the engine
+// (README, "triax-bench"). Makes the specimen (untimed) or imports spheres,
+// then times only the stepping of the case (a packing at rest, a pack's
+// frictionless creep, a drained shear), and prints `key: value` lines
+// ending with state_hash and particle_steps_per_second.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,7 +12,9 @@
 namespace triax::stage {
 
 struct BenchOptions {
-  std::string case_name = "mono";     // --case mono | binary
+  std::string case_name = "mono";     // --case mono | binary (at rest) | pack | shear
+  std::string mixture = "binary";     // --mixture mono | binary: the spheres of --case pack and shear
+  std::optional<double> strain_rate_per_s;  // --strain-rate-per-s (--case shear): default Table 4's at the pressure
   std::int64_t particles = 10000;     // --particles: about this many
   std::uint64_t steps = 3000;         // --steps: timed
   std::uint64_t seed = 1;             // --seed: placement

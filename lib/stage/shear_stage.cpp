@@ -77,14 +77,6 @@ std::string list_kpa(const std::vector<OfferedState>& states) {
   return text.str() + " kPa";
 }
 
-// The rate of the schedule's last pressure at or below p_kpa (the first
-// one's below the schedule).
-double scheduled_rate(const std::vector<double>& pressures_kpa, const std::vector<double>& rates, double p_kpa) {
-  std::size_t k = 0;
-  while (k + 1 < pressures_kpa.size() && pressures_kpa[k + 1] <= p_kpa) ++k;
-  return rates[k];
-}
-
 void warn_if_material_differs(const std::string& input, const dem::Material& state, const dem::Material& now) {
   const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-12 * std::max(std::abs(a), std::abs(b)); };
   if (differs(state.stiffness_per_radius, now.stiffness_per_radius) ||
@@ -144,15 +136,15 @@ int run_shear_stage(const StageOptions& options) {
   // The rate: shear.strain_rate_per_s, or by default the schedule's rate at
   // this confining pressure (Table 4), recorded as the key's value.
   const std::vector<double> schedule_kpa = config.get_double_list(
-      "shear.strain_rate_schedule_kpa", {10, 20, 50, 100}, io::Range{0, inf, true, false}, true);
+      "shear.strain_rate_schedule_kpa", protocols::kTable4PressuresKpa, io::Range{0, inf, true, false}, true);
   const std::vector<double> schedule_rates = config.get_double_list(
-      "shear.strain_rate_schedule_per_s", {0.08, 0.25, 0.5, 1.0}, io::Range{0, inf, false, false}, false);
+      "shear.strain_rate_schedule_per_s", protocols::kTable4StrainRates, io::Range{0, inf, false, false}, false);
   if (schedule_kpa.empty() || schedule_kpa.size() != schedule_rates.size())
     throw InputError(config.source() + " (or --set): shear.strain_rate_schedule_kpa and shear.strain_rate_schedule_per_s "
                      "must be lists of the same length, at least 1 (got " + std::to_string(schedule_kpa.size()) +
                      " and " + std::to_string(schedule_rates.size()) + ")");
   settings.strain_rate = config.get_double(
-      "shear.strain_rate_per_s", scheduled_rate(schedule_kpa, schedule_rates, settings.confining_pressure / io::pa_per_kpa),
+      "shear.strain_rate_per_s", protocols::scheduled_strain_rate(schedule_kpa, schedule_rates, settings.confining_pressure / io::pa_per_kpa),
       io::Range{0, inf, false, false});
   config.require_all_used(other_sections({"shear"}));
   if (!pressure_given && offered.size() > 1)

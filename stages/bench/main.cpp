@@ -7,10 +7,18 @@
 #include "stage/bench_stage.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"triax-bench: throughput of the DEM engine on a dense packing at 100 kPa"};
+  CLI::App app{"triax-bench: throughput of the DEM engine on a packing at rest, a pack's creep or a drained shear, at 100 kPa"};
   triax::stage::BenchOptions o;
-  app.add_option("--case", o.case_name, "mono (equal spheres) or binary (size ratio 4, 20 % fines)")
+  app.add_option("--case", o.case_name,
+                 "mono (equal spheres) or binary (size ratio 4, 20 % fines): a dense packing at rest; pack: the "
+                 "frictionless creep of a servo compression once the walls reach the pressure; shear: a drained shear "
+                 "of the packing at rest")
+      ->check(CLI::IsMember({"mono", "binary", "pack", "shear"}));
+  app.add_option("--mixture", o.mixture, "with --case pack or shear: mono or binary (the default)")
       ->check(CLI::IsMember({"mono", "binary"}));
+  app.add_option("--strain-rate-per-s", o.strain_rate_per_s,
+                 "with --case shear: axial strain rate, 1/s (default: the study's Table 4 rate at the pressure)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--particles", o.particles, "about this many particles")->check(CLI::Range(2, 100000000));
   app.add_option("--steps", o.steps, "timed steps")->check(CLI::Range(1, 1000000000));
   app.add_option("--threads", o.threads, "OpenMP threads, 0 = all cores")->check(CLI::Range(0, 4096));

@@ -1,5 +1,6 @@
-// triax-bench (lib/stage/bench_stage): the same state on 1 and 2 threads,
-// an import in any row order steps to the same state, and bad options.
+// triax-bench (lib/stage/bench_stage): the same state on 1 and 2 threads
+// in every case, an import in any row order steps to the same state, and
+// bad options.
 #include "stage/bench_stage.hpp"
 
 #include <gtest/gtest.h>
@@ -99,6 +100,38 @@ TEST(BenchStage, AnImportInAnyRowOrderStepsToTheSameState) {
   imported.keep_file_order = true;
   const std::string c = bench_output(imported);
   EXPECT_NE(value_of(c, "state_hash"), value_of(b, "state_hash"));
+}
+
+// The pack's creep and the drained shear: deterministic as the static
+// cases, on the workload they name.
+TEST(BenchStage, ThePackAndShearCasesStepToTheSameStateOnTwoThreads) {
+  for (const std::string name : {"pack", "shear"}) {
+    BenchOptions o = small_case();
+    o.case_name = name;
+    const std::string one = bench_output(o);
+    o.threads = 2;
+    const std::string two = bench_output(o);
+    ASSERT_FALSE(value_of(one, "state_hash").empty()) << one;
+    EXPECT_EQ(value_of(one, "state_hash"), value_of(two, "state_hash")) << name;
+    EXPECT_EQ(value_of(one, "case"), name);
+    EXPECT_EQ(value_of(one, "mixture"), "binary");
+    EXPECT_EQ(value_of(one, "friction"), name == "pack" ? "0" : "0.5");
+    if (name == "shear") {
+      EXPECT_EQ(value_of(one, "strain_rate_per_s"), "1") << "Table 4 at 100 kPa";
+    }
+  }
+}
+
+TEST(BenchStage, AShearShorterThanTheTimedStepsIsRefused) {
+  BenchOptions o = small_case();
+  o.case_name = "shear";
+  o.strain_rate_per_s = 1e5;  // 20 % in under 100 steps
+  try {
+    bench_output(o);
+    ADD_FAILURE() << "a shear shorter than --steps was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is more than the shear"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BenchStage, AnImportNeedsASixNumberBox) {
