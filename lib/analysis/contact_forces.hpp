@@ -29,8 +29,7 @@ inline ContactForces contact_forces(const dem::System& system) {
   dem::for_each_touching_pair(system, [&](const dem::TouchingPair& t) {
     out.pairs.push_back(t.pair.i);  // int32, as the engine numbers particles
     out.pairs.push_back(t.pair.j);
-    const double kn = dem::series_stiffness(system.stiffness(t.pair.i), system.stiffness(t.pair.j));
-    out.normal_force.push_back(kn * t.overlap);
+    out.normal_force.push_back(dem::normal_force(t.kn, t.overlap));
     const dem::Vec3 f = dem::contact_force(system, t);
     for (int c = 0; c < 3; ++c) out.force.push_back(f[c]);
     out.kind.push_back(

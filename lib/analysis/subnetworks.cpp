@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dem/contact_visitors.hpp"
+#include "dem/linear_contact.hpp"
 
 namespace triax::analysis {
 
@@ -44,7 +45,7 @@ SubnetworkStress subnetwork_stress(const dem::System& system) {
     // Normal force times the branch from the centre to the foot on the
     // wall plane (smooth walls: no tangential force).
     const int a = dem::wall_axis(w);
-    out.stress[w_kind](a, a) += system.wall_contact_stiffness(p) * overlap * (ps.radius[p] - overlap);
+    out.stress[w_kind](a, a) += dem::normal_force(system.wall_contact_stiffness(p), overlap) * (ps.radius[p] - overlap);
     ++out.contacts[w_kind];
   });
   const double volume = system.walls().volume();

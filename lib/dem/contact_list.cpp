@@ -1,5 +1,7 @@
 #include "dem/contact_list.hpp"
 
+#include "dem/linear_contact.hpp"
+
 namespace triax::dem {
 namespace {
 
@@ -42,8 +44,7 @@ void ContactList::rebuild(std::vector<Pair> new_pairs, std::size_t particle_coun
 void ContactList::set_normal_stiffness(const std::vector<double>& k) {
   normal_stiffness.resize(pair_.size());
   for (std::size_t c = 0; c < pair_.size(); ++c) {
-    const double ki = k[pair_[c].i], kj = k[pair_[c].j];
-    normal_stiffness[c] = ki * kj / (ki + kj);
+    normal_stiffness[c] = series_stiffness(k[pair_[c].i], k[pair_[c].j]);
   }
 }
 

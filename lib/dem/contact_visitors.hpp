@@ -12,13 +12,15 @@
 namespace triax::dem {
 
 // A touching ball-ball contact: the candidate's index k in contacts(), its
-// pair (i < j), the branch x_j - x_i, its length and the overlap (> 0).
+// pair (i < j), the branch x_j - x_i, its length, the overlap (> 0) and the
+// pair's normal stiffness.
 struct TouchingPair {
   std::size_t k;
   Pair pair;
   Vec3 branch;
   double distance;
   double overlap;
+  double kn;
 };
 
 // Visit every ball-ball contact with positive overlap, in candidate order.
@@ -31,14 +33,13 @@ void for_each_touching_pair(const System& system, F&& visit) {
     const Vec3 branch = ps.position[pr.j] - ps.position[pr.i];
     const double distance = branch.norm();
     const double overlap = ps.radius[pr.i] + ps.radius[pr.j] - distance;
-    if (overlap > 0.0) visit(TouchingPair{k, pr, branch, distance, overlap});
+    if (overlap > 0.0) visit(TouchingPair{k, pr, branch, distance, overlap, c.normal_stiffness[k]});
   }
 }
 
 // The force on j of a touching pair: kn delta n plus the stored shear force.
 inline Vec3 contact_force(const System& system, const TouchingPair& t) {
-  const double kn = series_stiffness(system.stiffness(t.pair.i), system.stiffness(t.pair.j));
-  return kn * t.overlap * (t.branch / t.distance) + system.contacts().shear_force[t.k];
+  return normal_force(t.kn, t.overlap) * (t.branch / t.distance) + system.contacts().shear_force[t.k];
 }
 
 // Visit every ball-wall contact touching now: (particle, wall, overlap > 0),
@@ -49,8 +50,7 @@ void for_each_wall_contact(const System& system, F&& visit) {
   const Walls& walls = system.walls();
   for (std::size_t p = 0; p < ps.size(); ++p)
     for (int w = 0; w < kWallCount; ++w) {
-      const double overlap =
-          ps.radius[p] - wall_inward_sign(w) * (ps.position[p][wall_axis(w)] - walls.position[w]);
+      const double overlap = wall_overlap(w, walls.position[w], ps.position[p], ps.radius[p]);
       if (overlap > 0.0) visit(p, w, overlap);
     }
 }

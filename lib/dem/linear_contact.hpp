@@ -1,8 +1,11 @@
 #pragma once
-// The study's "linear model" for a ball-ball contact (PHYSICS.md): normal
-// spring kn delta, incremental tangential spring ks du_s rotated into the
-// current tangent plane, Coulomb limit mu f_n; no dashpot, no rolling
-// resistance. One small unit so that another law can slot in beside it.
+// The study's "linear model" (PHYSICS.md): normal spring kn delta,
+// incremental tangential spring ks du_s rotated into the current tangent
+// plane, Coulomb limit mu f_n; no dashpot, no rolling resistance; smooth
+// walls (normal spring only). The whole law lives here, its stiffnesses,
+// forces and elastic energies, and the step, the measurements and the
+// analysis all call it: another law would replace this one file (the wall
+// geometry is walls.hpp's).
 #include <cmath>
 
 #include "dem/types.hpp"
@@ -11,6 +14,22 @@ namespace triax::dem {
 
 // Stiffness of two springs in series (ball-ball k_i with k_j, ball-wall k_i with k_w).
 inline double series_stiffness(double a, double b) { return a * b / (a + b); }
+
+// The law's springs, in one place for the step, the measurements and the
+// analysis. A ball's stiffness is k_i = k0 r_i (System::stiffness); a
+// ball-ball contact's normal stiffness is the series of its two balls'
+// (ContactList::normal_stiffness), a ball-wall contact's the series of the
+// ball's and the wall's (System::wall_contact_stiffness). The tangential
+// stiffness equals the normal one: the study's stiffness ratio of 1.
+inline double tangential_stiffness(double kn) { return kn; }
+// Normal force of a contact overlapping by `overlap` (> 0), N.
+inline double normal_force(double kn, double overlap) { return kn * overlap; }
+// Elastic energy in the normal spring, and in a tangential one holding
+// `shear_force`, J.
+inline double normal_elastic_energy(double kn, double overlap) { return 0.5 * kn * overlap * overlap; }
+inline double tangential_elastic_energy(double ks, const Vec3& shear_force) {
+  return 0.5 * shear_force.squaredNorm() / ks;
+}
 
 struct ContactResult {
   Vec3 force_on_j;   // normal + tangential force exerted by i on j, N
@@ -59,7 +78,7 @@ inline Vec3 contact_relative_velocity(const Vec3& n, double lever_i, double leve
   const Vec3 vt = vrel - vrel.dot(n) * n;
   fs -= (ks * dt) * vt;
 
-  const double fn = kn * overlap;
+  const double fn = normal_force(kn, overlap);
   const double limit = friction * fn;
   const double fs_norm2 = fs.squaredNorm();
   if (fs_norm2 > limit * limit) fs *= limit / std::sqrt(fs_norm2);
@@ -79,7 +98,7 @@ inline Vec3 contact_relative_velocity(const Vec3& n, double lever_i, double leve
                                                                    double rj, double kn) {
   const Vec3 n = branch * (1.0 / distance);
   const double overlap = ri + rj - distance;
-  const double fn = kn * overlap;
+  const double fn = normal_force(kn, overlap);
   return fn * n;
 }
 

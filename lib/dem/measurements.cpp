@@ -15,7 +15,7 @@ ContactStress contact_stress(const System& system) {
     // The contact point is the foot of the perpendicular on the wall plane,
     // which makes the full tensor the walls' boundary integral at rest.
     const int a = wall_axis(w);
-    const double fn = system.wall_contact_stiffness(p) * overlap;
+    const double fn = normal_force(system.wall_contact_stiffness(p), overlap);
     const double lever = system.particles().radius[p] - overlap;
     s.ball_wall(a, a) += fn * lever;
   });
@@ -52,7 +52,7 @@ double unbalanced_force_ratio(const System& system) {
     ++contacts;
   });
   for_each_wall_contact(system, [&](std::size_t p, int, double overlap) {
-    contact += system.wall_contact_stiffness(p) * overlap;
+    contact += normal_force(system.wall_contact_stiffness(p), overlap);
     ++contacts;
   });
   if (contacts == 0 || contact == 0.0) return 0.0;
@@ -67,12 +67,11 @@ Energy energy(const System& system) {
     e.kinetic_rotation += 0.5 * system.inertia(p) * ps.angular_velocity[p].squaredNorm();
   }
   for_each_touching_pair(system, [&](const TouchingPair& t) {
-    const double kn = series_stiffness(system.stiffness(t.pair.i), system.stiffness(t.pair.j));
-    e.elastic_normal += 0.5 * kn * t.overlap * t.overlap;
-    e.elastic_tangential += 0.5 * system.contacts().shear_force[t.k].squaredNorm() / kn;  // ks = kn
+    e.elastic_normal += normal_elastic_energy(t.kn, t.overlap);
+    e.elastic_tangential += tangential_elastic_energy(tangential_stiffness(t.kn), system.contacts().shear_force[t.k]);
   });
   for_each_wall_contact(system, [&](std::size_t p, int, double overlap) {
-    e.elastic_normal += 0.5 * system.wall_contact_stiffness(p) * overlap * overlap;
+    e.elastic_normal += normal_elastic_energy(system.wall_contact_stiffness(p), overlap);
   });
   return e;
 }

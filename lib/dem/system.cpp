@@ -172,10 +172,8 @@ void System::rebuild_neighbours() {
   for (int w = 0; w < kWallCount; ++w) {
     auto& list = wall_candidates_[w];
     list.clear();
-    const int a = wall_axis(w);
-    const double s = wall_inward_sign(w);
     for (std::size_t p = 0; p < particles_.size(); ++p) {
-      const double gap = s * (particles_.position[p][a] - walls_.position[w]) - particles_.radius[p];
+      const double gap = -wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
       if (gap < skin_) list.push_back(static_cast<std::int32_t>(p));
     }
   }
@@ -213,7 +211,7 @@ void System::evaluate_pair_forces() {
       continue;
     }
     c.touching[k] = 1;
-    const double kn = c.normal_stiffness[k];  // ks = kn (stiffness ratio 1)
+    const double kn = c.normal_stiffness[k];
     if constexpr (Frictionless) {
       c.shear_force[k].setZero();
       // The torque terms are left as they are: the frictionless gather
@@ -221,7 +219,7 @@ void System::evaluate_pair_forces() {
       // pair's before its gather.
       c.force_on_j[k] = frictionless_contact_force_on_j(branch, std::sqrt(dist2), r[i], r[j], kn);
     } else {
-      const ContactResult res = linear_contact(branch, std::sqrt(dist2), r[i], r[j], kn, kn, mu, dt,
+      const ContactResult res = linear_contact(branch, std::sqrt(dist2), r[i], r[j], kn, tangential_stiffness(kn), mu, dt,
                                                v[i], v[j], w[i], w[j], c.shear_force[k]);
       c.force_on_j[k] = res.force_on_j;
       c.torque_terms[k] = ContactList::TorqueTerms{res.lever_i * res.n_cross_fs, res.lever_j * res.n_cross_fs};
@@ -262,11 +260,10 @@ void System::evaluate_wall_forces() {
     double total = 0.0, k_total = 0.0;
     int count = 0;
     for (const std::int32_t p : wall_candidates_[w]) {
-      const double overlap =
-          particles_.radius[p] - s * (particles_.position[p][a] - walls_.position[w]);
+      const double overlap = wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
       if (overlap <= 0.0) continue;
-      const double kn = series_stiffness(stiffness_[p], material_.wall_stiffness);
-      const double fn = kn * overlap;
+      const double kn = wall_contact_stiffness(p);
+      const double fn = normal_force(kn, overlap);
       force_[p][a] += s * fn;
       total += fn;
       k_total += kn;

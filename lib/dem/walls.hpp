@@ -14,6 +14,12 @@ inline constexpr bool wall_is_plus(int w) { return (w % 2) == 1; }
 // +1 for a minus wall (its inward normal is +e_axis), -1 for a plus wall.
 inline constexpr double wall_inward_sign(int w) { return wall_is_plus(w) ? -1.0 : 1.0; }
 
+// How far a sphere (centre x, radius r) reaches into wall w's plane at
+// `plane`: positive when they touch, minus the gap when they do not.
+inline double wall_overlap(int w, double plane, const Vec3& x, double r) {
+  return r - wall_inward_sign(w) * (x[wall_axis(w)] - plane);
+}
+
 // How a wall moves: at a set velocity, or servo-controlled to a normal
 // stress with the PFC-style gain of PHYSICS.md.
 struct WallControl {

@@ -147,8 +147,7 @@ double max_overlap_over_min_radius(const dem::System& system) {
   const dem::Walls& walls = system.walls();
   for (std::size_t p = 0; p < ps.size(); ++p)
     for (int w = 0; w < dem::kWallCount; ++w)
-      worst = std::max(worst, ps.radius[p] - dem::wall_inward_sign(w) *
-                                                 (ps.position[p][dem::wall_axis(w)] - walls.position[w]));
+      worst = std::max(worst, dem::wall_overlap(w, walls.position[w], ps.position[p], ps.radius[p]));
   return worst / r_min;
 }
 
