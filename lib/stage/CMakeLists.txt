@@ -8,6 +8,7 @@ add_library(triax_stage
   pack_stage.cpp
   report_stage.cpp
   shear_stage.cpp
+  checkpointed_run.cpp
   stage_options.cpp
 )
 target_include_directories(triax_stage PUBLIC ${CMAKE_SOURCE_DIR}/lib)

@@ -1,6 +1,5 @@
 #include "stage/consolidate_stage.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,13 +17,12 @@
 #include "io/config.hpp"
 #include "io/engine_config.hpp"
 #include "io/program.hpp"
-#include "io/progress.hpp"
-#include "io/run_loop.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/state_xdmf.hpp"
 #include "io/stop_signal.hpp"
 #include "protocols/consolidate_protocol.hpp"
+#include "stage/checkpointed_run.hpp"
 
 namespace triax::stage {
 namespace {
@@ -129,21 +127,8 @@ int run_consolidate_stage(const StageOptions& options) {
   }
 
   io::install_stop_handlers();
-  io::RunLoopOptions loop;
-  loop.checkpoint_path = checkpoint_path;
-  loop.checkpoint_interval_seconds = options.checkpoint_seconds;
-  loop.chunk_steps = 2000;
-  loop.provenance = provenance;
-  io::ProgressLine progress(kProgram, 5.0, !options.quiet);
-  const auto started = std::chrono::steady_clock::now();
-  const std::uint64_t steps_before = protocol->steps_taken();
-  const io::RunOutcome outcome = io::run_resumable(*protocol, loop, progress);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (outcome == io::RunOutcome::stopped) {
-    std::cerr << kProgram << ": stopped at " << protocol->progress_text() << "; the checkpoint is " << checkpoint_path
-              << "; rerun with --resume to continue\n";
-    return 3;
-  }
+  const CheckpointedRun run = run_with_checkpoints(kProgram, *protocol, options, checkpoint_path, provenance);
+  if (run.stopped) return 3;
 
   const dem::System& system = protocol->system();
   const protocols::Table& table = protocol->table();
@@ -167,7 +152,7 @@ int run_consolidate_stage(const StageOptions& options) {
   writer.commit();
   io::remove_checkpoint(checkpoint_path);
 
-  write_stage_run_record(options, threads, seconds, protocol->steps_taken() - steps_before, *protocol, system);
+  write_stage_run_record(options, threads, run.wall_seconds, run.steps, *protocol, system);
 
   std::printf("%s: %zu particles, friction %g, timestep %.4g s, %llu steps\n", kProgram, system.particles().size(),
               settings.friction, system.timestep(), static_cast<unsigned long long>(protocol->steps_taken()));

@@ -18,7 +18,6 @@
 #include "io/engine_config.hpp"
 #include "io/program.hpp"
 #include "io/progress.hpp"
-#include "io/run_loop.hpp"
 #include "io/sphere_csv.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
@@ -27,15 +26,13 @@
 #include "protocols/pack_protocol.hpp"
 #include "protocols/specimen.hpp"
 #include "protocols/target_void_ratio_pack.hpp"
+#include "stage/checkpointed_run.hpp"
 
 namespace triax::stage {
 namespace {
 
 constexpr const char* kProgram = "triax-pack";
 constexpr double inf = std::numeric_limits<double>::infinity();
-// Steps between looks at the clock and the stop flag: a multiple of the
-// compression's check interval.
-constexpr std::uint64_t kChunkSteps = 2000;
 
 // The keys that describe a randomly placed specimen; an imported one
 // excludes them.
@@ -304,20 +301,9 @@ int run_pack_stage(const StageOptions& options) {
     return 3;
   }
   protocols::ResumableProtocol& protocol = search ? static_cast<protocols::ResumableProtocol&>(*search) : *plain;
-  const std::uint64_t first_step = protocol.steps_taken();
 
-  io::ProgressLine progress(kProgram, 5.0, !options.quiet);
-  io::RunLoopOptions loop;
-  loop.checkpoint_path = checkpoint_path;
-  loop.checkpoint_interval_seconds = options.checkpoint_seconds;
-  loop.chunk_steps = kChunkSteps;
-  loop.provenance = provenance;
-  if (io::run_resumable(protocol, loop, progress) == io::RunOutcome::stopped) {
-    // On stderr, as every stage's (stdout holds results only).
-    std::fprintf(stderr, "%s: stopped at step %llu; the checkpoint is %s: rerun with --resume to continue\n", kProgram,
-                static_cast<unsigned long long>(protocol.steps_taken()), checkpoint_path.c_str());
-    return 3;
-  }
+  const CheckpointedRun run = run_with_checkpoints(kProgram, protocol, options, checkpoint_path, provenance);
+  if (run.stopped) return 3;
 
   const protocols::PackProtocol& pack = search ? search->last_trial() : *plain;
   const protocols::PackSettings& s = pack.settings();
@@ -384,7 +370,9 @@ int run_pack_stage(const StageOptions& options) {
   writer.commit();
   io::remove_checkpoint(checkpoint_path);
 
-  write_stage_run_record(options, threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), protocol.steps_taken() - first_step, protocol, system);
+  // The wall time from the stage's start: the placement counts too.
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  write_stage_run_record(options, threads, seconds, run.steps, protocol, system);
 
   std::printf("%s: packed %lld coarse + %lld fine particles at %.4g kPa in %llu steps\n", kProgram,
               static_cast<long long>(r.coarse_count), static_cast<long long>(r.fine_count), s.pressure / 1e3,

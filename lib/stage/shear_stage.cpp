@@ -1,7 +1,6 @@
 #include "stage/shear_stage.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -19,13 +18,12 @@
 #include "io/checkpoint_file.hpp"
 #include "io/engine_config.hpp"
 #include "io/program.hpp"
-#include "io/progress.hpp"
-#include "io/run_loop.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/state_xdmf.hpp"
 #include "io/stop_signal.hpp"
 #include "protocols/shear_protocol.hpp"
+#include "stage/checkpointed_run.hpp"
 
 namespace triax::stage {
 namespace {
@@ -195,21 +193,8 @@ int run_shear_stage(const StageOptions& options) {
     warned = true;
   }
 
-  io::RunLoopOptions loop;
-  loop.checkpoint_path = checkpoint_path;
-  loop.checkpoint_interval_seconds = options.checkpoint_seconds;
-  loop.chunk_steps = 2000;
-  loop.provenance = provenance;
-  io::ProgressLine progress(kProgram, 5.0, !options.quiet);
-  const std::uint64_t steps_before = shear->steps_taken();
-  const auto started = std::chrono::steady_clock::now();
-  const io::RunOutcome outcome = io::run_resumable(*shear, loop, progress);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (outcome == io::RunOutcome::stopped) {
-    std::cerr << kProgram << ": stopped at step " << shear->steps_taken() << " of " << shear->total_steps()
-              << "; checkpoint written to " << checkpoint_path << " (rerun with --resume to continue)\n";
-    return 3;
-  }
+  const CheckpointedRun run = run_with_checkpoints(kProgram, *shear, options, checkpoint_path, provenance);
+  if (run.stopped) return 3;
   if (!warned && shear->max_inertial_number() > max_inertial)
     warn_inertial(shear->max_inertial_number(), max_inertial, "(largest recorded)", *shear);
 
@@ -254,7 +239,7 @@ int run_shear_stage(const StageOptions& options) {
   writer.commit();
   io::remove_checkpoint(checkpoint_path);
 
-  write_stage_run_record(options, threads, seconds, shear->steps_taken() - steps_before, *shear, system);
+  write_stage_run_record(options, threads, run.wall_seconds, run.steps, *shear, system);
 
   const std::vector<double>& last = history.rows.back();
   const auto column = [&](const char* name) {
