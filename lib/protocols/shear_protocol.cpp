@@ -45,40 +45,45 @@ enum Column : std::size_t {
   c_count
 };
 
+// The /history columns: one row per record, SI units.
 struct ColumnSpec {
   const char* name;
   const char* units;
+  const char* meaning;
 };
 constexpr ColumnSpec kColumns[c_count] = {
-    {"step", "1"},
-    {"time", "s"},
-    {"axial_strain", "1"},
-    {"volumetric_strain", "1"},
-    {"sigma_axial", "Pa"},
-    {"sigma_lateral", "Pa"},
-    {"sigma_x", "Pa"},
-    {"sigma_y", "Pa"},
-    {"lateral_stress_error", "1"},
-    {"p", "Pa"},
-    {"q", "Pa"},
-    {"stress_ratio", "1"},
-    {"p_contacts", "Pa"},
-    {"q_contacts", "Pa"},
-    {"stress_ratio_contacts", "1"},
-    {"p_ball_ball", "Pa"},
-    {"stress_ratio_ball_ball", "1"},
-    {"stress_ratio_cc", "1"},
-    {"stress_ratio_cf", "1"},
-    {"stress_ratio_ff", "1"},
-    {"stress_ratio_walls", "1"},
-    {"stress_ratio_cc_von_mises", "1"},
-    {"stress_ratio_cf_von_mises", "1"},
-    {"stress_ratio_ff_von_mises", "1"},
-    {"stress_ratio_walls_von_mises", "1"},
-    {"coordination_number", "1"},
-    {"void_ratio", "1"},
-    {"unbalanced_ratio", "1"},
-    {"inertial_number", "1"},
+    {"step", "1", "shear steps since the start"},
+    {"time", "s", "since the shear start"},
+    {"axial_strain", "1", "(H0 - H) / H0"},
+    {"volumetric_strain", "1", "(V0 - V) / V0, positive = contraction"},
+    {"sigma_axial", "Pa", "walls: s_z (Eq. 1)"},
+    {"sigma_lateral", "Pa", "walls: (s_x + s_y) / 2 (Eq. 1)"},
+    {"sigma_x", "Pa", "mean of the x pair of walls"},
+    {"sigma_y", "Pa", "mean of the y pair of walls"},
+    {"lateral_stress_error", "1", "max over the four lateral walls of |s_w / s_c - 1|"},
+    {"p", "Pa", "walls: (s_a + 2 s_c) / 3 (Eq. 2)"},
+    {"q", "Pa", "walls: s_a - s_c (Eq. 2)"},
+    {"stress_ratio", "1", "walls: q / p (Eq. 2)"},
+    {"p_contacts", "Pa", "the Love-Weber tensor with the wall contacts (dem::contact_stress total)"},
+    {"q_contacts", "Pa", "its axial deviator"},
+    {"stress_ratio_contacts", "1", "q_contacts / p_contacts"},
+    {"p_ball_ball", "Pa", "the ball-ball part of the tensor alone"},
+    {"stress_ratio_ball_ball", "1", "its own q / p"},
+    {"stress_ratio_cc", "1", "axial-deviator eta^k = q^k / p_contacts of the coarse-coarse contacts"},
+    {"stress_ratio_cf", "1", "the same, coarse-fine (the four sum to stress_ratio_contacts)"},
+    {"stress_ratio_ff", "1", "the same, fine-fine"},
+    {"stress_ratio_walls", "1", "the same, ball-wall"},
+    {"stress_ratio_cc_von_mises", "1", "sqrt(3/2 s:s) / p_contacts of the coarse-coarse part"},
+    {"stress_ratio_cf_von_mises", "1", "the same, coarse-fine"},
+    {"stress_ratio_ff_von_mises", "1", "the same, fine-fine"},
+    {"stress_ratio_walls_von_mises", "1", "the same, ball-wall"},
+    {"coordination_number", "1", "mean contacts per particle, walls included"},
+    {"void_ratio", "1", "(V - V_s) / V_s"},
+    {"unbalanced_ratio", "1",
+     "mean |unbalanced force| / mean |contact force|; NaN in the row at step 0 (no force evaluated yet)"},
+    {"inertial_number", "1",
+     "I = rate d / sqrt(p / rho) (Eq. 4), d the mean of the mean coarse and fine diameters, rho the (scaled) "
+     "density used for stepping"},
 };
 
 constexpr const char* kProtocol = "shear";

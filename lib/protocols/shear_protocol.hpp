@@ -7,55 +7,10 @@
 // recorded states, the end) falls on a step count fixed at the start, so a
 // resumed shear makes the very same rows and states as an uninterrupted one.
 //
-// Config keys (read by lib/stage/shear_stage.cpp; units converted there):
-//   shear.confining_pressure_kpa  kPa  (0, inf)   default: the input state's
-//       own confining_pressure (when the input holds one state). Picks the
-//       consolidated state (within 1e-9 relative) and is the lateral stress
-//       held during shear.
-//   shear.strain_rate_per_s       1/s  (0, inf)   default: the schedule's
-//       rate at the confining pressure. Engineering rate, relative to H0.
-//   shear.strain_rate_schedule_kpa     kPa  list [0, inf), increasing;
-//       default [10, 20, 50, 100]
-//   shear.strain_rate_schedule_per_s   1/s  list (0, inf), as long;
-//       default [0.08, 0.25, 0.5, 1] (the study's Table 4): the rate of the
-//       last schedule pressure at or below the confining pressure (the
-//       first one's below the schedule)
-//   shear.final_axial_strain      1    (0, 0.9]   default 0.20
-//   shear.record_interval_strain  1    (0, final] default final / 500
-//       (501 rows to 20 %, with the row at the start)
-//   shear.state_strains           list (0, final], increasing;
-//       default [0.01, 0.05, 0.1, 0.2] (those <= final)
-//   shear.servo_gain              1    (0, 1]     default 0.5 (beta of the
-//       lateral walls' servo, PHYSICS.md Protocol 4)
-//   shear.servo_max_wall_travel   1    (0, 1]     default 1e-3: the lateral
-//       walls' speed cap, as a fraction of the smallest radius per step
-// plus material.* and numerics.* (io/engine_config.hpp): the shear runs with
-// the configured material (friction 0.5) and numerics (timestep, density
-// scaling), whatever the input state carried.
-//
-// /history columns (one row per record; SI):
-//   step                       shear steps since the start
-//   time                       s, since the shear start
-//   axial_strain               (H0 - H) / H0
-//   volumetric_strain          (V0 - V) / V0 (positive = contraction)
-//   sigma_axial, sigma_lateral Pa, walls: s_z, (s_x + s_y) / 2 (Eq. 1)
-//   sigma_x, sigma_y           Pa, mean of each lateral pair of walls
-//   lateral_stress_error       max over the four lateral walls of |s_w / s_c - 1|
-//   p, q, stress_ratio         walls: (s_a + 2 s_c)/3, s_a - s_c, q / p (Eq. 2)
-//   p_contacts, q_contacts,    the Love-Weber tensor with the wall contacts
-//   stress_ratio_contacts        (dem::contact_stress total; axial deviator)
-//   p_ball_ball,               the ball-ball part alone, its own q / p
-//   stress_ratio_ball_ball
-//   stress_ratio_cc, _cf, _ff, _walls   axial-deviator eta^k = q^k / p_contacts:
-//                              the four sum to stress_ratio_contacts
-//   stress_ratio_cc_von_mises, _cf_, _ff_, _walls_von_mises   sqrt(3/2 s:s) / p_contacts
-//   coordination_number        mean contacts per particle, walls included
-//   void_ratio                 (V - V_s) / V_s
-//   unbalanced_ratio           mean |unbalanced force| / mean |contact force|;
-//                              NaN in the row at step 0 (no force evaluated yet)
-//   inertial_number            I = rate d / sqrt(p / rho) (Eq. 4), d the mean of
-//                              the mean coarse and fine diameters, rho the
-//                              (scaled) density used for stepping
+// The config keys are the stage's (lib/stage/shear_stage.cpp reads them;
+// the README's "Stage keys" documents them); ShearSettings below holds their
+// values in SI. The /history columns, their units and meanings are listed
+// once, in kColumns (shear_protocol.cpp).
 #include <cmath>
 #include <cstdint>
 #include <map>
