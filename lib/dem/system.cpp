@@ -219,8 +219,8 @@ void System::evaluate_pair_forces() {
       // pair's before its gather.
       c.force_on_j[k] = frictionless_contact_force_on_j(branch, std::sqrt(dist2), r[i], r[j], kn);
     } else {
-      const ContactResult res = linear_contact(branch, std::sqrt(dist2), r[i], r[j], kn, tangential_stiffness(kn), mu, dt,
-                                               v[i], v[j], w[i], w[j], c.shear_force[k]);
+      const ContactResult res = linear_contact(branch, std::sqrt(dist2), r[i], r[j], kn, tangential_stiffness(kn),
+                                               mu, dt, v[i], v[j], w[i], w[j], c.shear_force[k]);
       c.force_on_j[k] = res.force_on_j;
       c.torque_terms[k] = ContactList::TorqueTerms{res.lever_i * res.n_cross_fs, res.lever_j * res.n_cross_fs};
     }
