@@ -68,6 +68,16 @@ SpecimenSpec benchmark_mixture(const std::string& mixture, std::int64_t particle
   return spec;
 }
 
+// The mixture placed at random in its enlarged cell, frictionless as the
+// study packs.
+dem::System placed_frictionless(const std::string& mixture, std::int64_t particles, std::uint64_t seed,
+                                const dem::Material& material, const dem::Numerics& numerics) {
+  const PlacedSpecimen placed = place_random(benchmark_mixture(mixture, particles, seed));
+  dem::Material frictionless = material;
+  frictionless.friction = 0.0;
+  return dem::System(placed.particles, placed.walls, frictionless, numerics);
+}
+
 PackedCase at_rest(const dem::System& system, std::uint64_t steps, bool converged) {
   PackedCase out{system.particles(), system.walls(), steps, converged};
   for (auto& v : out.particles.velocity) v.setZero();
@@ -80,10 +90,7 @@ PackedCase at_rest(const dem::System& system, std::uint64_t steps, bool converge
 PackedCase pack_benchmark_case(const std::string& mixture, std::int64_t particles, double pressure,
                                const dem::Material& material, const dem::Numerics& numerics,
                                std::uint64_t seed, const PackingProgress& progress) {
-  PlacedSpecimen placed = place_random(benchmark_mixture(mixture, particles, seed));
-  dem::Material frictionless = material;
-  frictionless.friction = 0.0;
-  dem::System system(placed.particles, placed.walls, frictionless, numerics);
+  dem::System system = placed_frictionless(mixture, particles, seed, material, numerics);
   CompressionSettings settings;
   settings.target_stress = pressure;
   // A benchmark needs a dense, nearly static packing, not the study's 1e-4:
@@ -101,10 +108,7 @@ PackedCase pack_benchmark_case(const std::string& mixture, std::int64_t particle
 PackedCase compress_benchmark_case(const std::string& mixture, std::int64_t particles, double pressure,
                                    const dem::Material& material, const dem::Numerics& numerics,
                                    std::uint64_t seed, const PackingProgress& progress) {
-  PlacedSpecimen placed = place_random(benchmark_mixture(mixture, particles, seed));
-  dem::Material frictionless = material;
-  frictionless.friction = 0.0;
-  dem::System system(placed.particles, placed.walls, frictionless, numerics);
+  dem::System system = placed_frictionless(mixture, particles, seed, material, numerics);
   // triax-pack's servo (gain 0.5, speed cap 1e-3 r_min a step).
   for (auto& c : system.walls().control)
     c = dem::WallControl{true, pressure, 0.5, 1e-3 * r_min_of(system) / system.timestep()};
