@@ -53,6 +53,7 @@ triax_test(fit_test
 set(TRIAX_TEST_LIBS triax_report)
 triax_test(report_test
   # report_test sources
+  report/convergence_test.cpp
   report/figure_test.cpp
   report/published_test.cpp
   report/report_tables_test.cpp

@@ -109,6 +109,7 @@ double min_radius(const dem::ParticleSet& ps) {
 void validate(const ShearSettings& s) {
   require(s.confining_pressure > 0 && std::isfinite(s.confining_pressure), "confining pressure must be in (0, inf) Pa");
   require(s.strain_rate > 0 && std::isfinite(s.strain_rate), "strain rate must be in (0, inf) 1/s");
+  require(s.inertial_number >= 0 && s.inertial_number <= 1, "inertial number must be in [0, 1] (0: the strain rate)");
   require(s.final_axial_strain > 0 && s.final_axial_strain <= 0.9, "final axial strain must be in (0, 0.9]");
   require(s.record_interval_strain > 0 && s.record_interval_strain <= s.final_axial_strain,
           "record interval must be in (0, final axial strain]");
@@ -158,6 +159,7 @@ ShearProtocol::ShearProtocol(const dem::SystemState& start, const ShearSettings&
   initial_height_ = walls.length(2);
   initial_volume_ = walls.volume();
   initial_time_ = system_->time();
+  derive_inertial_scales();
   // Lateral walls: servo at the confining pressure; axial walls: constant
   // speed towards each other (set once, kept by the engine and in states).
   const double cap = settings_.servo_max_wall_travel * min_radius(system_->particles()) / system_->timestep();
@@ -171,7 +173,6 @@ ShearProtocol::ShearProtocol(const dem::SystemState& start, const ShearSettings&
   history_.columns = history_columns();
   history_.units = history_units();
   derive_schedule();
-  derive_inertial_scales();
   handle_events();  // the row (and possibly the peak state) at step 0
 }
 
@@ -189,8 +190,8 @@ ShearProtocol::ShearProtocol(const ProtocolCheckpoint& c, const ShearSettings& s
   history_ = c.tables.at("history");
   states_ = c.states;
   for (const auto& entry : states_) state_strain_[entry.first] = scalar(c, kStrainOf + entry.first);
-  derive_schedule();
   derive_inertial_scales();
+  derive_schedule();
   if (static_cast<double>(total_steps_) != scalar(c, "total_steps") ||
       static_cast<double>(record_steps_) != scalar(c, "record_steps"))
     throw std::invalid_argument("shear checkpoint: made with another schedule (settings or timestep differ)");
@@ -239,6 +240,10 @@ void ShearProtocol::derive_inertial_scales() {
     }
   diameter_ = fractions > 0 ? d / fractions : 0.0;
   density_ = system_->material().density * system_->numerics().density_scale;
+  if (settings_.inertial_number > 0) {
+    if (!(diameter_ > 0)) throw std::invalid_argument("shear: an inertial number needs particles (no diameter)");
+    settings_.strain_rate = settings_.inertial_number * std::sqrt(settings_.confining_pressure / density_) / diameter_;
+  }
 }
 
 std::uint64_t ShearProtocol::next_event_step() const {

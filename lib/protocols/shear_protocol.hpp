@@ -26,6 +26,11 @@ namespace triax::protocols {
 struct ShearSettings {
   double confining_pressure = 100e3;    // Pa, the lateral walls' target
   double strain_rate = 1.0;             // 1/s
+  // > 0: the rate instead comes from this inertial number at the confining
+  // pressure, strain_rate = I sqrt(p_c / rho) / d (Eq. 4's d and rho, as the
+  // /history column inertial_number), so that a convergence study can hold I
+  // fixed across pressures and specimens. 0: strain_rate as given.
+  double inertial_number = 0.0;
   double final_axial_strain = 0.20;
   double record_interval_strain = 0.20 / 500;
   std::vector<double> state_strains = {0.01, 0.05, 0.1, 0.2};  // increasing, each in (0, final]
@@ -81,6 +86,9 @@ class ShearProtocol final : public ResumableProtocol {
   std::uint64_t total_steps() const { return total_steps_; }
   std::uint64_t record_steps() const { return record_steps_; }
   // What Eq. 4 uses: d (m) and rho (kg/m^3, density times density_scale).
+  // The rate the shear runs at (settings().strain_rate, or the one derived
+  // from settings().inertial_number).
+  double strain_rate() const { return settings_.strain_rate; }
   double inertial_number_diameter() const { return diameter_; }
   double inertial_number_density() const { return density_; }
   double max_inertial_number() const { return max_inertial_number_; }

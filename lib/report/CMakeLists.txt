@@ -29,6 +29,7 @@ add_library(triax_report STATIC
   gnuplot.cpp
   published.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/published_data.cpp
+  convergence.cpp
   report_artifact.cpp
   report_page.cpp
   report_tables.cpp

@@ -16,9 +16,25 @@
 //   /figures    attribute names (string array, in page order); dataset
 //               series int32 [n] (legend entries drawn in each)
 //   /published_eq10  attributes A, a_f_kpa, b_f_kpa, c_f, eta_f, r2
+//
+// The convergence layout's (report.layout: convergence) instead:
+//   root attributes: provenance, stage "report", layout "convergence",
+//     figures, input_count
+//   /groups     table, one row per group (convergence.hpp): fines_content,
+//               confining_pressure_kpa, cell_over_d_max, inertial_number,
+//               tests, particles, initial_void_ratio, peak_stress_ratio
+//               (mean), peak_stress_ratio_sd, peak_axial_strain,
+//               final_stress_ratio, final_volumetric_strain,
+//               peak_minus_slowest, peak_minus_largest
+//   /runs       table, one row per test in --in order: fines_content,
+//               confining_pressure_kpa, cell_over_d_max, inertial_number,
+//               strain_rate, particles, peak_stress_ratio,
+//               peak_axial_strain, input
+//   /figures    as above
 #include <vector>
 
 #include "io/state_file.hpp"
+#include "report/convergence.hpp"
 #include "report/figure.hpp"
 #include "report/published.hpp"
 #include "report/report_tables.hpp"
@@ -28,5 +44,8 @@ namespace triax::report {
 
 void write_report_artifact(io::ArtifactWriter& writer, const StudyInputs& study, const ReportTables& tables,
                            const std::vector<Figure>& figures, const Published& published);
+
+void write_convergence_artifact(io::ArtifactWriter& writer, const std::vector<ConvergenceRun>& runs,
+                                const std::vector<ConvergenceGroup>& groups, const std::vector<Figure>& figures);
 
 }  // namespace triax::report

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <sstream>
 
 #include "dem/input_error.hpp"
@@ -13,6 +15,7 @@
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/text_file.hpp"
+#include "report/convergence.hpp"
 #include "report/gnuplot.hpp"
 #include "report/published.hpp"
 #include "report/report_artifact.hpp"
@@ -126,42 +129,27 @@ std::vector<std::string> summary(const report::StudyInputs& study, const report:
   return s;
 }
 
-}  // namespace
+// What either layout hands to publish(): the page (its figures not yet
+// drawn) and how to write report.h5 once the drawn figures are known.
+struct ReportContent {
+  report::ReportPage page;
+  std::function<void(io::ArtifactWriter&, const std::vector<report::Figure>&)> write_artifact;
+};
 
-int run_report_stage(const StageOptions& options) {
-  (void)io::use_threads(options.threads);  // serial; validated like every stage's
-  io::Config config = io::load_config(options.config_path, options.sets);
-  report::FigureSettings settings;
-  settings.curve_pressures_kpa = config.get_double_list("report.curve_pressures_kpa", settings.curve_pressures_kpa,
-                                                        io::Range{0, 1e9, false, true}, false);
-  settings.subnetwork_fines =
-      config.get_double_list("report.subnetwork_fines", settings.subnetwork_fines, io::Range{0, 1, true, false}, false);
-  settings.coordination_pressure_kpa = config.get_double("report.coordination_pressure_kpa",
-                                                         settings.coordination_pressure_kpa, io::Range{0, 1e9, false, true});
-  const double tolerance =
-      config.get_double("report.fines_content_tolerance", 0.01, io::Range{0.0, 0.5, true, false});
-  const bool draw = config.get_bool("report.figures", true);
-  config.require_all_used(other_sections({"report"}, /*reads_engine=*/false));
-  if (settings.curve_pressures_kpa.empty()) throw InputError("report.curve_pressures_kpa: give at least one pressure");
-  if (settings.subnetwork_fines.empty()) throw InputError("report.subnetwork_fines: give at least one fines content");
-  if (options.inputs.empty()) throw InputError("--in: triax-report needs the study's artifacts");
-  const ReportPaths paths = report_paths(options.out);
-  const std::string gnuplot = draw ? report::find_gnuplot() : std::string();  // fail before any work
-
-  const report::Published& published = report::published();
-  const report::StudyInputs study = report::read_study_inputs(options.inputs, tolerance);
-  report::FigurePlan plan = report::study_figures(study, published, settings);
-  const report::ReportTables tables = report::report_tables(study, published, tolerance);
-
+// Draws the figures (when `gnuplot` is given), writes the page and
+// report.h5 into a temporary folder and moves it into place whole.
+void publish(const StageOptions& options, const io::Config& config, const ReportPaths& paths, ReportContent content,
+             const std::string& gnuplot) {
+  report::ReportPage& page = content.page;
   const fs::path temp = paths.folder.string() + ".tmp-" + std::to_string(::getpid());
   fs::remove_all(temp);
   fs::create_directories(temp / "figures");
   try {
-    if (draw) {
-      for (std::size_t i = 0; i < plan.figures.size(); ++i) {
-        const report::Figure& f = plan.figures[i];
+    if (!gnuplot.empty()) {
+      for (std::size_t i = 0; i < page.figures.size(); ++i) {
+        const report::Figure& f = page.figures[i];
         if (!options.quiet)
-          std::fprintf(stderr, "%s: [%zu/%zu] %s (%zu series)\n", kProgram, i + 1, plan.figures.size(), f.name.c_str(),
+          std::fprintf(stderr, "%s: [%zu/%zu] %s (%zu series)\n", kProgram, i + 1, page.figures.size(), f.name.c_str(),
                        f.series.size());
         report::draw(f, temp / "figures", gnuplot);
         const std::size_t drawn = report::svg_series_count(read_file(temp / "figures" / (f.name + ".svg")));
@@ -170,20 +158,15 @@ int run_report_stage(const StageOptions& options) {
                                    std::to_string(f.series.size()));
       }
     } else {
-      plan.not_drawn.push_back("every figure: report.figures is false");
+      page.figures.clear();
+      page.not_drawn.push_back("every figure: report.figures is false");
     }
-    report::ReportPage page;
-    page.title = "triax report";
-    page.summary = summary(study, plan);
-    page.tables = tables.tables;
-    if (draw) page.figures = plan.figures;
-    page.not_drawn = plan.not_drawn;
     io::write_text_atomically((temp / "report.md").string(), report::page_markdown(page));
     io::write_text_atomically((temp / "report.html").string(), report::page_html(page));
 
     io::ArtifactWriter writer((paths.artifact_inside ? temp / "report.h5" : paths.artifact).string(),
                               io::make_provenance(kProgram, config, options.inputs));
-    report::write_report_artifact(writer, study, tables, page.figures, published);
+    content.write_artifact(writer, page.figures);
     if (paths.artifact_inside) {
       writer.commit();
       move_into_place(temp, paths.folder);
@@ -198,8 +181,81 @@ int run_report_stage(const StageOptions& options) {
     throw;
   }
   std::printf("%s: wrote %s (%zu figures, %zu tables) and %s\n", kProgram, (paths.folder / "report.html").c_str(),
-              plan.figures.size() * (draw ? 1 : 0), tables.tables.size(), paths.artifact.c_str());
-  for (const std::string& n : plan.not_drawn) std::printf("  not drawn: %s\n", n.c_str());
+              page.figures.size(), page.tables.size(), paths.artifact.c_str());
+  for (const std::string& n : page.not_drawn) std::printf("  not drawn: %s\n", n.c_str());
+}
+
+// The study layout: the paper's figures and comparison tables.
+ReportContent study_content(io::Config& config, const StageOptions& options, double tolerance) {
+  report::FigureSettings settings;
+  settings.curve_pressures_kpa = config.get_double_list("report.curve_pressures_kpa", settings.curve_pressures_kpa,
+                                                        io::Range{0, 1e9, false, true}, false);
+  settings.subnetwork_fines =
+      config.get_double_list("report.subnetwork_fines", settings.subnetwork_fines, io::Range{0, 1, true, false}, false);
+  settings.coordination_pressure_kpa = config.get_double("report.coordination_pressure_kpa",
+                                                         settings.coordination_pressure_kpa, io::Range{0, 1e9, false, true});
+  config.require_all_used(other_sections({"report"}, /*reads_engine=*/false));
+  if (settings.curve_pressures_kpa.empty()) throw InputError("report.curve_pressures_kpa: give at least one pressure");
+  if (settings.subnetwork_fines.empty()) throw InputError("report.subnetwork_fines: give at least one fines content");
+
+  const report::Published& published = report::published();
+  auto study = std::make_shared<report::StudyInputs>(report::read_study_inputs(options.inputs, tolerance));
+  const report::FigurePlan plan = report::study_figures(*study, published, settings);
+  auto tables = std::make_shared<report::ReportTables>(report::report_tables(*study, published, tolerance));
+  ReportContent c;
+  c.page.title = "triax report";
+  c.page.summary = summary(*study, plan);
+  c.page.tables = tables->tables;
+  c.page.figures = plan.figures;
+  c.page.not_drawn = plan.not_drawn;
+  c.write_artifact = [study, tables, &published](io::ArtifactWriter& w, const std::vector<report::Figure>& figures) {
+    report::write_report_artifact(w, *study, *tables, figures, published);
+  };
+  return c;
+}
+
+// The convergence layout: tests that differ in rate or cell, side by side.
+ReportContent convergence_content(io::Config& config, const StageOptions& options, double tolerance) {
+  config.require_all_used(other_sections({"report"}, /*reads_engine=*/false));
+  std::vector<report::InputArtifact> files;
+  auto runs = std::make_shared<std::vector<report::ConvergenceRun>>(report::read_convergence_runs(options.inputs, files));
+  auto groups = std::make_shared<std::vector<report::ConvergenceGroup>>(report::group_convergence_runs(*runs, tolerance));
+  report::ConvergencePlan plan = report::convergence_plan(*runs, *groups, files);
+  ReportContent c;
+  c.page.title = "triax convergence report";
+  c.page.summary = {"The same tests at several inertial numbers or cell sizes (" + std::to_string(runs->size()) +
+                        " triax-shear artifacts in " + std::to_string(groups->size()) +
+                        " groups): where the peak stress ratio stops moving tells how fast and how small a run "
+                        "may be and still give the study's numbers (README, \"How close to the paper\").",
+                    "Numbers of a test are followed by [k]: --in[k] in the inputs table, with its hash and the "
+                    "version of the program that wrote it."};
+  c.page.tables = std::move(plan.tables);
+  c.page.figures = std::move(plan.figures);
+  c.page.not_drawn = std::move(plan.not_drawn);
+  c.write_artifact = [runs, groups](io::ArtifactWriter& w, const std::vector<report::Figure>& figures) {
+    report::write_convergence_artifact(w, *runs, *groups, figures);
+  };
+  return c;
+}
+
+}  // namespace
+
+int run_report_stage(const StageOptions& options) {
+  (void)io::use_threads(options.threads);  // serial; validated like every stage's
+  io::Config config = io::load_config(options.config_path, options.sets);
+  const std::string layout = config.get_string("report.layout", "study");
+  if (layout != "study" && layout != "convergence")
+    throw InputError(config.source() + " (or --set): report.layout is '" + layout +
+                     "'; expected study (the paper's figures) or convergence (tests differing in rate or cell)");
+  const double tolerance =
+      config.get_double("report.fines_content_tolerance", 0.01, io::Range{0.0, 0.5, true, false});
+  const bool draw = config.get_bool("report.figures", true);
+  if (options.inputs.empty()) throw InputError("--in: triax-report needs the study's artifacts");
+  const ReportPaths paths = report_paths(options.out);
+  const std::string gnuplot = draw ? report::find_gnuplot() : std::string();  // fail before any work
+  ReportContent content = layout == "study" ? study_content(config, options, tolerance)
+                                            : convergence_content(config, options, tolerance);
+  publish(options, config, paths, std::move(content), gnuplot);
   return 0;
 }
 

@@ -88,7 +88,7 @@ void warn_inertial(double inertial_number, double limit, const char* when, const
                "%s: warning: inertial number I = %.3g %s exceeds shear.max_inertial_number = %.3g (rate %.3g 1/s, "
                "d = %.4g mm, rho = %.4g kg/m^3 with density_scale): the shear is not quasi-static; lower "
                "shear.strain_rate_per_s\n",
-               kProgram, inertial_number, when, limit, shear.settings().strain_rate,
+               kProgram, inertial_number, when, limit, shear.strain_rate(),
                shear.inertial_number_diameter() * 1e3, shear.inertial_number_density());
 }
 
@@ -141,6 +141,12 @@ int run_shear_stage(const StageOptions& options) {
     throw InputError(config.source() + " (or --set): shear.strain_rate_schedule_kpa and shear.strain_rate_schedule_per_s "
                      "must be lists of the same length, at least 1 (got " + std::to_string(schedule_kpa.size()) +
                      " and " + std::to_string(schedule_rates.size()) + ")");
+  // Or from a fixed inertial number, which replaces the schedule (the
+  // protocol derives the rate from the specimen's Eq. 4 diameter).
+  if (config.has("shear.inertial_number") && config.has("shear.strain_rate_per_s"))
+    throw InputError(config.source() + " (or --set): shear.inertial_number and shear.strain_rate_per_s both set; "
+                     "give one (the rate follows from the inertial number)");
+  settings.inertial_number = config.get_double("shear.inertial_number", 0.0, io::Range{0, 1, false, true});
   settings.strain_rate = config.get_double(
       "shear.strain_rate_per_s", protocols::scheduled_strain_rate(schedule_kpa, schedule_rates, settings.confining_pressure / io::pa_per_kpa),
       io::Range{0, inf, false, false});
@@ -212,7 +218,8 @@ int run_shear_stage(const StageOptions& options) {
   writer.set_attribute("/", "fines_content", census.fines_content);
   writer.set_attribute("/", "coarse_count", census.coarse);
   writer.set_attribute("/", "fine_count", census.fine);
-  writer.set_attribute("/", "strain_rate", settings.strain_rate);
+  writer.set_attribute("/", "strain_rate", shear->strain_rate());
+  writer.set_attribute("/", "inertial_number_target", settings.inertial_number);
   writer.set_attribute("/", "final_axial_strain", settings.final_axial_strain);
   writer.set_attribute("/", "timestep", system.timestep());
   writer.set_attribute("/", "critical_timestep", system.critical_timestep());

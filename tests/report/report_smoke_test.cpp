@@ -139,6 +139,37 @@ TEST_F(ReportOnSmoke, NumbersComeFromTheirArtifacts) {
   EXPECT_EQ(io::read_quantity(h5, "/published_eq10@A").at(0), -0.274);
 }
 
+// report.layout: convergence on the smoke shears: every test its own group
+// (one rate and cell each), the numbers from the artifacts, nothing to draw
+// and the page saying so; other artifacts and layouts refused by name.
+TEST_F(ReportOnSmoke, TheConvergenceLayoutReadsShearTestsOnly) {
+  std::vector<std::string> shears;
+  for (const std::string& path : smoke_artifacts())
+    if (path.find("/shear[") != std::string::npos) shears.push_back(path);
+  ASSERT_EQ(shears.size(), 8u);
+  ASSERT_EQ(run_report(shears, dir_ / "c", " --set report.layout=convergence"), 0) << text_of(dir_ / "stderr.txt");
+  const std::string h5 = (dir_ / "c" / "report.h5").string();
+  EXPECT_EQ(io::read_quantity(h5, "/groups/peak_stress_ratio").size(), 8u);
+  const std::vector<double> peak = io::read_quantity(h5, "/runs/peak_stress_ratio");
+  const std::vector<double> input = io::read_quantity(h5, "/runs/input");
+  ASSERT_EQ(peak.size(), 8u);
+  for (std::size_t i = 0; i < peak.size(); ++i) {
+    const std::string& shear = shears.at(static_cast<std::size_t>(input[i]));
+    EXPECT_EQ(peak[i], io::read_quantity(shear, "peak_stress_ratio").at(0)) << shear;
+    // At a given rate, the inertial number is the largest the test recorded.
+    EXPECT_EQ(io::read_quantity(h5, "/runs/inertial_number")[i], io::read_quantity(shear, "max_inertial_number").at(0));
+  }
+  EXPECT_NE(text_of(dir_ / "c" / "report.md").find("convergence_rate: no specimen"), std::string::npos);
+  std::vector<std::string> with_pack = shears;
+  with_pack.push_back((kRuns / "pack[f=0.1]" / "out.h5").string());
+  EXPECT_EQ(run_report(with_pack, dir_ / "d", " --set report.layout=convergence"), 2);
+  EXPECT_NE(text_of(dir_ / "stderr.txt").find("reads triax-shear artifacts only"), std::string::npos)
+      << text_of(dir_ / "stderr.txt");
+  EXPECT_EQ(run_report(shears, dir_ / "d", " --set report.layout=poster"), 2);
+  EXPECT_NE(text_of(dir_ / "stderr.txt").find("report.layout"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "d"));
+}
+
 TEST_F(ReportOnSmoke, EveryXdmfInTheStoreOpens) {
   std::size_t checked = 0;
   for (const auto& entry : fs::directory_iterator(kRuns))

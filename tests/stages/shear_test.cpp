@@ -371,6 +371,36 @@ TEST(ShearStage, StrainRateFollowsTheScheduleUnlessGiven) {
   EXPECT_NE(err.find("shear.strain_rate_schedule_kpa and shear.strain_rate_schedule_per_s"), std::string::npos) << err;
 }
 
+TEST(ShearStage, AnInertialNumberSetsTheRateAtTheConfiningPressure) {
+  const fs::path dir = fresh_dir();
+  const std::string in = write_single_state(dir, quick_specimen());
+  // Eq. 4 by hand: one fraction, so d is its mean diameter; rho unscaled.
+  double diameter_sum = 0.0;
+  for (double r : quick_specimen().particles.radius) diameter_sum += 2.0 * r;
+  const double d = diameter_sum / static_cast<double>(quick_specimen().particles.size());
+  const double rate = 1e-3 * std::sqrt(100e3 / dem::Material{}.density) / d;
+  std::string err;
+  const std::vector<std::string> sets = {"shear.inertial_number=1e-3", "shear.final_axial_strain=0.0005",
+                                         "shear.max_inertial_number=1"};
+  ASSERT_EQ(run_stage(options_for(in, dir / "i.h5", sets), &err), 0) << err;
+  EXPECT_NEAR(root_attribute((dir / "i.h5").string(), "strain_rate"), rate, 1e-12 * rate);
+  EXPECT_EQ(root_attribute((dir / "i.h5").string(), "inertial_number_target"), 1e-3);
+  // The same run at that rate given as a number: the same history.
+  ASSERT_EQ(run_stage(options_for(in, dir / "r.h5", {"shear.strain_rate_per_s=" + std::to_string(rate),
+                                                       "shear.final_axial_strain=0.0005",
+                                                       "shear.max_inertial_number=1"}), &err), 0) << err;
+  EXPECT_NEAR(root_attribute((dir / "r.h5").string(), "max_inertial_number"),
+              root_attribute((dir / "i.h5").string(), "max_inertial_number"), 1e-5);
+  // Both keys: refused, naming both.
+  std::vector<std::string> both = sets;
+  both.push_back("shear.strain_rate_per_s=3");
+  EXPECT_EQ(run_stage(options_for(in, dir / "both.h5", both), &err), 2);
+  EXPECT_NE(err.find("shear.inertial_number and shear.strain_rate_per_s"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "both.h5"));
+  EXPECT_EQ(run_stage(options_for(in, dir / "big.h5", {"shear.inertial_number=2"}), &err), 2);
+  EXPECT_NE(err.find("shear.inertial_number"), std::string::npos) << err;
+}
+
 TEST(ShearStage, InertialNumberWarningFollowsItsLimit) {
   // 29 1/s gives I ~ 1e-3: above the default 1e-4, below a limit of 2e-3.
   const fs::path dir = fresh_dir();

@@ -1,0 +1,317 @@
+#include "report/convergence.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "dem/input_error.hpp"
+#include "io/artifact_values.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/data_hash.hpp"
+#include "io/state_file.hpp"
+#include "report/study_figures.hpp"
+
+namespace triax::report {
+namespace {
+
+constexpr const char* kNone = "—";
+constexpr double kSameCell = 0.10;  // relative: cells closer than this are one size
+
+std::string number(double v, int significant = 4) {
+  if (!std::isfinite(v)) return kNone;
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*g", significant, v);
+  return text;
+}
+
+std::string signed_number(double v, int decimals = 3) {
+  if (!std::isfinite(v)) return kNone;
+  char text[48];
+  std::snprintf(text, sizeof text, "%+.*f", decimals, v);
+  return text;
+}
+
+std::string label(std::size_t k, const std::string& path) { return "--in[" + std::to_string(k) + "] " + path; }
+
+double attribute(const std::string& path, const std::string& name) { return io::read_double_attribute(path, "/", name); }
+
+// The last value of a /history column.
+double last_of(const NamedTable& history, const std::string& column) {
+  const std::vector<double> v = history.column(column);
+  if (v.empty()) throw InputError(history.origin + ": an empty history");
+  return v.back();
+}
+
+ConvergenceRun read_run(const std::string& path, std::size_t k) {
+  ConvergenceRun r;
+  r.input = k;
+  r.fines_content = attribute(path, "fines_content");
+  r.confining_pressure = attribute(path, "confining_pressure");
+  r.strain_rate = attribute(path, "strain_rate");
+  const double target = io::has_attribute(path, "/", "inertial_number_target")
+                            ? attribute(path, "inertial_number_target") : 0.0;
+  r.inertial_number = target > 0 ? target : attribute(path, "max_inertial_number");
+  r.particles = static_cast<long>(attribute(path, "coarse_count") + attribute(path, "fine_count"));
+  r.peak_stress_ratio = attribute(path, "peak_stress_ratio");
+  r.peak_axial_strain = attribute(path, "peak_axial_strain");
+  const NamedTable history{io::read_table(path, "/history"), path + ":/history"};
+  r.initial_void_ratio = history.column("void_ratio").front();
+  r.final_axial_strain = last_of(history, "axial_strain");
+  r.final_stress_ratio = last_of(history, "stress_ratio");
+  r.final_volumetric_strain = last_of(history, "volumetric_strain");
+  // The largest diameter, from any recorded state (radii do not change).
+  const std::vector<std::string> states = io::list_groups(path, "/states");
+  if (states.empty()) throw InputError(label(k, path) + ": a shear test without /states (the cell size needs one)");
+  const std::vector<double> radius = io::read_quantity(path, "/states/" + states.front() + "/particles/radius");
+  if (radius.empty()) throw InputError(label(k, path) + ": a state without particles");
+  r.cell_over_d_max = attribute(path, "initial_height") / (2.0 * *std::max_element(radius.begin(), radius.end()));
+  return r;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double sample_sd(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = mean(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+std::string test_label(double fines_content, double pressure_kpa) {
+  return fines_label(fines_content) + ", " + number(pressure_kpa) + " kPa";
+}
+
+bool same_test(const ConvergenceGroup& a, const ConvergenceGroup& b) { return a.test == b.test; }
+
+}  // namespace
+
+std::vector<ConvergenceRun> read_convergence_runs(const std::vector<std::string>& paths,
+                                                  std::vector<InputArtifact>& files) {
+  std::vector<ConvergenceRun> runs;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const std::string& path = paths[k];
+    if (!io::has_attribute(path, "/", "program"))
+      throw InputError(label(k, path) + ": no \"program\" attribute at /: not an artifact of a triax stage");
+    InputArtifact a{k, path, io::read_string_attribute(path, "/", "program"), "unknown", io::data_hash(path)};
+    if (io::has_attribute(path, "/", "program_version"))
+      a.program_version = io::read_string_attribute(path, "/", "program_version");
+    if (a.program != "triax-shear")
+      throw InputError(label(k, path) + ": written by " + a.program +
+                       "; the convergence report (report.layout: convergence) reads triax-shear artifacts only");
+    runs.push_back(read_run(path, k));
+    files.push_back(std::move(a));
+  }
+  return runs;
+}
+
+std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<ConvergenceRun>& runs, double fines_tolerance) {
+  // Fines contents and cells cluster (seeds differ a little); pressures and
+  // inertial numbers are what the pipeline set, so equal means equal.
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::tie(runs[a].fines_content, runs[a].confining_pressure, runs[a].cell_over_d_max, runs[a].input) <
+           std::tie(runs[b].fines_content, runs[b].confining_pressure, runs[b].cell_over_d_max, runs[b].input);
+  });
+  std::vector<ConvergenceGroup> groups;
+  std::vector<double> group_fines, group_cell_first;  // the first run's, for clustering
+  for (std::size_t k : order) {
+    const ConvergenceRun& r = runs[k];
+    ConvergenceGroup* g = nullptr;
+    for (std::size_t i = 0; i < groups.size() && !g; ++i)
+      if (std::abs(group_fines[i] - r.fines_content) <= fines_tolerance &&
+          groups[i].pressure_kpa == r.confining_pressure / 1e3 &&
+          std::abs(groups[i].inertial_number - r.inertial_number) <= 1e-9 * r.inertial_number &&
+          std::abs(r.cell_over_d_max - group_cell_first[i]) <= kSameCell * group_cell_first[i])
+        g = &groups[i];
+    if (!g) {
+      std::size_t test = groups.size();  // a new test unless one at this f_c and pressure exists
+      for (std::size_t i = 0; i < groups.size(); ++i)
+        if (std::abs(group_fines[i] - r.fines_content) <= fines_tolerance &&
+            groups[i].pressure_kpa == r.confining_pressure / 1e3)
+          test = groups[i].test;
+      groups.emplace_back();
+      g = &groups.back();
+      g->test = test;
+      g->fines_content = r.fines_content;
+      g->pressure_kpa = r.confining_pressure / 1e3;
+      g->inertial_number = r.inertial_number;
+      group_fines.push_back(r.fines_content);
+      group_cell_first.push_back(r.cell_over_d_max);
+    }
+    g->runs.push_back(k);
+  }
+  for (ConvergenceGroup& g : groups) {
+    std::vector<double> peak, cell, n, e0, strain, eta_end, epsv_end, fines;
+    for (std::size_t k : g.runs) {
+      const ConvergenceRun& r = runs[k];
+      peak.push_back(r.peak_stress_ratio);
+      cell.push_back(r.cell_over_d_max);
+      n.push_back(static_cast<double>(r.particles));
+      e0.push_back(r.initial_void_ratio);
+      strain.push_back(r.peak_axial_strain);
+      eta_end.push_back(r.final_stress_ratio);
+      epsv_end.push_back(r.final_volumetric_strain);
+      fines.push_back(r.fines_content);
+    }
+    g.fines_content = mean(fines);
+    g.cell_over_d_max = mean(cell);
+    g.particles = mean(n);
+    g.initial_void_ratio = mean(e0);
+    g.peak_mean = mean(peak);
+    g.peak_sd = sample_sd(peak);
+    g.peak_strain_mean = mean(strain);
+    g.final_stress_ratio_mean = mean(eta_end);
+    g.final_volumetric_strain_mean = mean(epsv_end);
+  }
+  // One test's groups are neighbours once sorted by the first run's fines
+  // content; the references are looked up among them.
+  std::sort(groups.begin(), groups.end(), [](const ConvergenceGroup& a, const ConvergenceGroup& b) {
+    return std::make_tuple(a.fines_content, a.pressure_kpa, a.cell_over_d_max, -a.inertial_number) <
+           std::make_tuple(b.fines_content, b.pressure_kpa, b.cell_over_d_max, -b.inertial_number);
+  });
+  for (ConvergenceGroup& g : groups) {
+    const ConvergenceGroup* slowest = &g;
+    const ConvergenceGroup* largest = &g;
+    for (const ConvergenceGroup& o : groups) {
+      if (!same_test(o, g)) continue;
+      const bool same_cell = std::abs(o.cell_over_d_max - g.cell_over_d_max) <= kSameCell * g.cell_over_d_max;
+      if (same_cell && o.inertial_number < slowest->inertial_number) slowest = &o;
+      if (o.inertial_number == g.inertial_number && o.cell_over_d_max > largest->cell_over_d_max) largest = &o;
+    }
+    g.peak_minus_slowest = g.peak_mean - slowest->peak_mean;
+    g.peak_minus_largest = g.peak_mean - largest->peak_mean;
+  }
+  return groups;
+}
+
+ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const std::vector<ConvergenceGroup>& groups,
+                                 const std::vector<InputArtifact>& files) {
+  ConvergencePlan plan;
+
+  TextTable summary;
+  summary.title = "Peak stress ratio by fines content, pressure, cell and inertial number";
+  summary.columns = {"f_c", "σ_c (kPa)", "cell / d_max", "particles", "I", "tests", "e at shear start",
+                     "peak η (mean)", "sd", "ε_a at peak (%)", "η at end", "ε_v at end (%)",
+                     "peak − slowest I", "peak − largest cell"};
+  for (const ConvergenceGroup& g : groups)
+    summary.rows.push_back({number(100 * g.fines_content, 3) + "%", number(g.pressure_kpa), number(g.cell_over_d_max, 3),
+                            number(g.particles, 5), number(g.inertial_number, 2), std::to_string(g.runs.size()),
+                            number(g.initial_void_ratio), number(g.peak_mean), number(g.peak_sd, 2),
+                            number(100 * g.peak_strain_mean, 3), number(g.final_stress_ratio_mean),
+                            number(100 * g.final_volumetric_strain_mean, 3), signed_number(g.peak_minus_slowest),
+                            signed_number(g.peak_minus_largest)});
+  summary.note = "Groups: tests at one f_c, σ_c and I on cells within 10 % of each other (their seeds); sd is the "
+                 "sample standard deviation of their peaks. Contraction is ε_v > 0. The last two columns are the "
+                 "mean peak minus that of the same test at the smallest I on the same cell, and at the largest "
+                 "cell at the same I.";
+  plan.tables.push_back(summary);
+
+  TextTable each;
+  each.title = "Every test";
+  each.columns = {"input", "f_c", "σ_c (kPa)", "cell / d_max", "particles", "I", "rate (1/s)", "peak η",
+                  "ε_a at peak (%)", "ε_a at end (%)"};
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::make_tuple(runs[a].fines_content, runs[a].confining_pressure, runs[a].cell_over_d_max,
+                           -runs[a].inertial_number) < std::make_tuple(runs[b].fines_content,
+                                                                        runs[b].confining_pressure,
+                                                                        runs[b].cell_over_d_max, -runs[b].inertial_number);
+  });
+  for (std::size_t k : order) {
+    const ConvergenceRun& r = runs[k];
+    each.rows.push_back({"[" + std::to_string(r.input) + "]", number(100 * r.fines_content, 4) + "%",
+                         number(r.confining_pressure / 1e3), number(r.cell_over_d_max, 4), std::to_string(r.particles),
+                         number(r.inertial_number, 2), number(r.strain_rate, 4), number(r.peak_stress_ratio),
+                         number(100 * r.peak_axial_strain, 3), number(100 * r.final_axial_strain, 3)});
+  }
+  plan.tables.push_back(each);
+
+  TextTable inputs;
+  inputs.title = "Inputs";
+  inputs.columns = {"k", "file", "program", "version", "hash"};
+  for (const InputArtifact& a : files)
+    inputs.rows.push_back({std::to_string(a.index), a.path, a.program, a.program_version, a.hash});
+  plan.tables.push_back(inputs);
+
+  // A figure per varied quantity, drawn when some test has two values of it.
+  // by_cell: one specimen (test and cell) at several I; by_rate: one test
+  // and I on several cells (in the groups' order: by cell).
+  std::vector<std::vector<const ConvergenceGroup*>> by_cell;
+  std::map<std::pair<std::size_t, double>, std::vector<const ConvergenceGroup*>> by_rate;
+  for (const ConvergenceGroup& g : groups) {
+    auto bucket = std::find_if(by_cell.begin(), by_cell.end(), [&](const auto& list) {
+      const ConvergenceGroup& o = *list.front();
+      return same_test(o, g) && std::abs(o.cell_over_d_max - g.cell_over_d_max) <= kSameCell * o.cell_over_d_max;
+    });
+    if (bucket == by_cell.end()) by_cell.push_back({&g});
+    else bucket->push_back(&g);
+    by_rate[{g.test, g.inertial_number}].push_back(&g);
+  }
+
+  Figure rate;
+  rate.name = "convergence_rate";
+  rate.title = "Peak stress ratio against the inertial number";
+  rate.caption = "Each line is one specimen (f_c, σ_c, cell) sheared at several inertial numbers I = rate d / "
+                 "sqrt(σ_c / ρ): where the line turns flat, the peak no longer depends on the rate. The lower "
+                 "panel is the volumetric strain at the end of the test (contraction > 0).";
+  rate.panels = {Panel{Axis{"inertial number I", true, {}, {}}, Axis{"peak stress ratio", false, {}, {}}, {}},
+                 Panel{Axis{"inertial number I", true, {}, {}}, Axis{"ε_v at the end (%)", false, {}, {}}, {}}};
+  for (const std::vector<const ConvergenceGroup*>& list : by_cell) {
+    if (list.size() < 2) continue;
+    std::vector<const ConvergenceGroup*> sorted = list;
+    std::sort(sorted.begin(), sorted.end(),
+              [](const auto* a, const auto* b) { return a->inertial_number < b->inertial_number; });
+    const std::string title = test_label(sorted.front()->fines_content, sorted.front()->pressure_kpa) + ", " +
+                              number(sorted.front()->cell_over_d_max, 3) + " d_max";
+    Series peak{title, Series::Style::linespoints, {}, {}, {}, {}, 0, 0, ""};
+    Series dilation{title, Series::Style::linespoints, {}, {}, {}, {}, 0, 1, ""};
+    for (const ConvergenceGroup* g : sorted) {
+      peak.x.push_back(g->inertial_number);
+      peak.y.push_back(g->peak_mean);
+      dilation.x.push_back(g->inertial_number);
+      dilation.y.push_back(100 * g->final_volumetric_strain_mean);
+    }
+    rate.series.push_back(std::move(peak));
+    rate.series.push_back(std::move(dilation));
+  }
+  if (rate.series.empty())
+    plan.not_drawn.push_back("convergence_rate: no specimen was sheared at two inertial numbers");
+  else
+    plan.figures.push_back(std::move(rate));
+
+  Figure size;
+  size.name = "convergence_size";
+  size.title = "Peak stress ratio against the cell size";
+  size.caption = "Mean peak stress ratio of the seeds at each cell size (edge at the start of the shear over the "
+                 "largest diameter), with ±1 sample standard deviation; one inertial number per line.";
+  size.panels = {Panel{Axis{"cell edge / d_max", false, {}, {}}, Axis{"peak stress ratio", false, {}, {}}, {}}};
+  for (const auto& [key, list] : by_rate) {
+    if (list.size() < 2) continue;
+    const std::string title =
+        test_label(list.front()->fines_content, list.front()->pressure_kpa) + ", I = " + number(key.second, 2);
+    Series s{title, Series::Style::error_bars, {}, {}, {}, {}, 0, 0, ""};
+    for (const ConvergenceGroup* g : list) {  // groups are sorted by cell within a test
+      s.x.push_back(g->cell_over_d_max);
+      s.y.push_back(g->peak_mean);
+      s.y_error.push_back(g->peak_sd);
+    }
+    size.series.push_back(std::move(s));
+  }
+  if (size.series.empty())
+    plan.not_drawn.push_back("convergence_size: no test was run on two cell sizes at one inertial number");
+  else
+    plan.figures.push_back(std::move(size));
+  return plan;
+}
+
+}  // namespace triax::report

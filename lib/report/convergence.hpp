@@ -1,0 +1,71 @@
+#pragma once
+// The convergence report (report.layout: convergence): the same tests run
+// at several inertial numbers or cell sizes (and seeds), read from their
+// triax-shear artifacts, grouped, and set side by side, so that a reader
+// sees where the peak stress ratio stops moving with the rate and how it
+// and its scatter change with the cell. pipeline/convergence-rate.yaml and
+// convergence-size.yaml end in it.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "report/figure.hpp"
+#include "report/report_tables.hpp"
+#include "report/study_inputs.hpp"
+
+namespace triax::report {
+
+// One shear test, with what it varies.
+struct ConvergenceRun {
+  std::size_t input = 0;          // --in index
+  double fines_content = 0;       // measured mass fraction
+  double confining_pressure = 0;  // Pa
+  // The inertial number the rate was set from (shear.inertial_number), or,
+  // for a test run at a given rate, the largest the test recorded.
+  double inertial_number = 0;
+  double strain_rate = 0;         // 1/s
+  double cell_over_d_max = 0;     // cell height at the start of the shear / largest diameter
+  long particles = 0;
+  double initial_void_ratio = 0;  // at the start of the shear
+  double peak_stress_ratio = 0, peak_axial_strain = 0;
+  double final_axial_strain = 0, final_stress_ratio = 0, final_volumetric_strain = 0;
+};
+
+// Every --in must be a triax-shear artifact (InputError naming the file if
+// not). `files` gets each input's hash and program version, as the study
+// report's inputs table lists them.
+std::vector<ConvergenceRun> read_convergence_runs(const std::vector<std::string>& paths,
+                                                  std::vector<InputArtifact>& files);
+
+// Tests at one fines content, pressure, inertial number and cell size:
+// cells within 10 % of each other are one size (the pack makes a cell
+// within 5 % of its target; seeds differ by less), and the group's runs
+// are its seeds.
+struct ConvergenceGroup {
+  std::size_t test = 0;  // equal for the groups of one fines content and pressure
+  double fines_content = 0, pressure_kpa = 0, inertial_number = 0;
+  double cell_over_d_max = 0;  // the runs' mean
+  std::vector<std::size_t> runs;  // indices into the run list
+  double particles = 0;           // mean
+  double initial_void_ratio = 0;  // mean
+  double peak_mean = 0, peak_sd = 0;  // sample standard deviation (0 for one run)
+  double peak_strain_mean = 0, final_stress_ratio_mean = 0, final_volumetric_strain_mean = 0;
+  // The peak's difference from the group at the same fines content and
+  // pressure with the smallest I on the same cell, and from the one with
+  // the largest cell at the same I (0 for those groups themselves).
+  double peak_minus_slowest = 0, peak_minus_largest = 0;
+};
+
+// Sorted by fines content, pressure, cell size, then I decreasing.
+std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<ConvergenceRun>& runs, double fines_tolerance);
+
+struct ConvergencePlan {
+  std::vector<TextTable> tables;
+  std::vector<Figure> figures;     // convergence_rate and/or convergence_size
+  std::vector<std::string> not_drawn;
+};
+
+ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const std::vector<ConvergenceGroup>& groups,
+                                 const std::vector<InputArtifact>& files);
+
+}  // namespace triax::report
