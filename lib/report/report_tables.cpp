@@ -1,10 +1,12 @@
 #include "report/report_tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <set>
 
+#include "fit/criteria.hpp"
 #include "report/study_figures.hpp"
 
 namespace triax::report {
@@ -13,6 +15,9 @@ namespace {
 constexpr double kPa = 1e3;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 const char* const kNone = "—";
+// The reference study's goal (README, "How close to the paper"): every peak
+// within 0.05 of the published Eq. 10.
+constexpr double kEq10Goal = 0.05;
 
 std::string number(double v, int significant = 4) {
   if (!std::isfinite(v)) return kNone;
@@ -175,6 +180,36 @@ TextTable peaks_table(const StudyInputs& study) {
   return t;
 }
 
+// Each peak beside the published Eq. 10 at its (f_c, sigma_c): the
+// distance to the paper point by point, and its largest and mean size.
+TextTable eq10_distance_table(const StudyInputs& study, const Published& published) {
+  const Eq10Published& e = published.eq10;
+  const double q[fit::Eq10::kParameters] = {e.A, e.a_f_kpa, e.b_f_kpa, e.c_f, e.eta_f};
+  TextTable t{"Peaks beside the published Eq. 10",
+              {"f_c", "σ_c (kPa)", "peak η (this run)", "Eq. 10 (paper)", "difference"},
+              {},
+              ""};
+  double largest = 0.0, sum = 0.0;
+  std::size_t within = 0;
+  for (const ShearRun& s : study.shears) {
+    const double paper = fit::Eq10::stress_ratio(q, s.fines_content, s.confining_pressure / kPa);
+    const double d = s.peak_stress_ratio - paper;
+    largest = std::max(largest, std::abs(d));
+    sum += std::abs(d);
+    if (std::abs(d) <= kEq10Goal) ++within;
+    char diff[32];
+    std::snprintf(diff, sizeof diff, "%+.3f", d);
+    t.rows.push_back({percent(s.fines_content), number(s.confining_pressure / kPa),
+                      cited(s.peak_stress_ratio, long(s.input)), number(paper, 4), diff});
+  }
+  if (!study.shears.empty())
+    t.note = "Eq. 10 with the published parameters (Sec. 3.3) at each test's own f_c and σ_c. " +
+             std::to_string(within) + " of " + std::to_string(study.shears.size()) + " peaks are within " +
+             number(kEq10Goal, 2) + " of it; the largest distance is " + number(largest, 3) + ", the mean " +
+             number(sum / static_cast<double>(study.shears.size()), 3) + ".";
+  return t;
+}
+
 TextTable eq9_table(const FitRun& fit) {
   TextTable t{"Eq. 9 per fines content", {"f_c", "A1", "p1 (kPa)", "η0", "R²"}, {}, ""};
   const std::string k = " [" + std::to_string(fit.input) + "]";
@@ -223,7 +258,10 @@ std::string cited(double value, long input, int significant) {
 ReportTables report_tables(const StudyInputs& study, const Published& published, double fines_tolerance) {
   ReportTables r;
   r.tables.push_back(specimens_table(study, published, fines_tolerance, r.compared));
-  if (!study.shears.empty()) r.tables.push_back(peaks_table(study));
+  if (!study.shears.empty()) {
+    r.tables.push_back(peaks_table(study));
+    r.tables.push_back(eq10_distance_table(study, published));
+  }
   r.tables.push_back(quotes_table(study, published, fines_tolerance, r.compared));
   if (study.fit) {
     r.tables.push_back(eq10_table(*study.fit, published));

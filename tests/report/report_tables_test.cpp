@@ -52,6 +52,21 @@ TEST(ReportTables, RunValuesBesideThePapersWithTheirInputs) {
   EXPECT_EQ(inputs.rows[0][3], "00c0");
 }
 
+TEST(ReportTables, EveryPeakBesideThePublishedEq10) {
+  const StudyInputs study = testing::synthetic_study({0.0, 0.2}, {10, 200});
+  const ReportTables tables = report_tables(study, published(), 0.01);
+  const TextTable& t = table(tables, "Peaks beside the published Eq. 10");
+  ASSERT_EQ(t.rows.size(), 4u);
+  // Eq. 10 by hand at f_c = 0.2, 200 kPa: A exp(-200 / (a_f 0.2 + b_f)) + c_f 0.2 + eta_f.
+  const double paper = -0.274 * std::exp(-200.0 / (-591 * 0.2 + 247)) + 1.04 * 0.2 + 1.178;
+  const std::vector<std::string>& row = t.rows[3];
+  EXPECT_EQ(row[0], "20%");
+  EXPECT_EQ(row[1], "200");
+  EXPECT_NEAR(std::stod(row[3]), paper, 1e-3);
+  EXPECT_NEAR(std::stod(row[4]), testing::synthetic_peak(0.2, 200) - paper, 1e-3);
+  EXPECT_NE(t.note.find("of 4 peaks are within 0.05"), std::string::npos) << t.note;
+}
+
 TEST(ReportPage, MarkdownAndHtmlCarryTablesAndFigures) {
   ReportPage page;
   page.title = "t";
