@@ -1,14 +1,18 @@
 include(GoogleTest)
 
-# One GoogleTest executable per library module.
+# One GoogleTest executable per library module:
+#   triax_test(NAME LIBS lib... SOURCES file...)
 function(triax_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main ${TRIAX_TEST_LIBS})
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "LIBS;SOURCES")
+  if(NOT ARG_SOURCES OR ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "triax_test(${name} LIBS ... SOURCES ...): unexpected '${ARG_UNPARSED_ARGUMENTS}'")
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARG_LIBS})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 
-set(TRIAX_TEST_LIBS triax_dem)
-triax_test(dem_test
+triax_test(dem_test LIBS triax_dem SOURCES
   dem/contact_law_test.cpp
   dem/step_forces_test.cpp
   dem/collision_test.cpp
@@ -21,15 +25,13 @@ triax_test(dem_test
 )
 
 # The analysis tests use the protocols to make packings.
-set(TRIAX_TEST_LIBS triax_protocols)
-triax_test(analysis_test
+triax_test(analysis_test LIBS triax_protocols SOURCES
   analysis/lattice_test.cpp
   analysis/rattlers_test.cpp
   analysis/subnetworks_test.cpp
 )
 
-set(TRIAX_TEST_LIBS triax_io)
-triax_test(io_test
+triax_test(io_test LIBS triax_io SOURCES
   io/artifact_values_test.cpp
   io/config_test.cpp
   io/state_file_test.cpp
@@ -39,8 +41,7 @@ triax_test(io_test
   io/data_hash_test.cpp
 )
 
-set(TRIAX_TEST_LIBS triax_fit Eigen3::Eigen)
-triax_test(fit_test
+triax_test(fit_test LIBS triax_fit Eigen3::Eigen SOURCES
   fit/covariance_test.cpp
   fit/criteria_test.cpp
   fit/degenerate_data_test.cpp
@@ -50,9 +51,7 @@ triax_test(fit_test
 )
 
 # The report tests run gnuplot (Debian: gnuplot-nox) and fail without it.
-set(TRIAX_TEST_LIBS triax_report)
-triax_test(report_test
-  # report_test sources
+triax_test(report_test LIBS triax_report SOURCES
   report/convergence_test.cpp
   report/figure_test.cpp
   report/published_test.cpp
@@ -60,8 +59,7 @@ triax_test(report_test
   report/study_figures_test.cpp
 )
 
-set(TRIAX_TEST_LIBS triax_stage)
-triax_test(stage_test
+triax_test(stage_test LIBS triax_stage SOURCES
   stages/consolidate_test.cpp
   stages/micro_stage_test.cpp
   stages/fit_stage_test.cpp
@@ -73,8 +71,7 @@ triax_test(stage_test
   stages/stage_options_test.cpp
 )
 
-set(TRIAX_TEST_LIBS triax_pipeline)
-triax_test(pipeline_test
+triax_test(pipeline_test LIBS triax_pipeline SOURCES
   pipeline/canonical_yaml_test.cpp
   pipeline/cli_test.cpp
   pipeline/config_overlay_test.cpp
