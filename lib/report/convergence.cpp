@@ -205,7 +205,8 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
   for (const ConvergenceGroup& g : groups)
     summary.rows.push_back({number(100 * g.fines_content, 3) + "%", number(g.pressure_kpa), number(g.cell_over_d_max, 3),
                             number(g.particles, 5), number(g.inertial_number, 2), std::to_string(g.runs.size()),
-                            number(g.initial_void_ratio), number(g.peak_mean), number(g.peak_sd, 2),
+                            number(g.initial_void_ratio), number(g.peak_mean),
+                            g.runs.size() > 1 ? number(g.peak_sd, 2) : std::string(kNone),
                             number(100 * g.peak_strain_mean, 3), number(g.final_stress_ratio_mean),
                             number(100 * g.final_volumetric_strain_mean, 3), signed_number(g.peak_minus_slowest),
                             signed_number(g.peak_minus_largest)});

@@ -187,6 +187,27 @@ std::vector<double> chosen_curve_pressures(const StudyInputs& study, const Figur
   return {chosen.begin(), chosen.end()};
 }
 
+// Fig. 3: the stresses of one test from the walls (forces over areas) and
+// from the contacts (the Love-Weber tensor of ball-ball and ball-wall
+// contacts): quasi-static loading makes them equal, so the gap between
+// them measures how far from quasi-static the test ran.
+Figure wall_and_contact_stress(const ShearRun& s) {
+  Figure f = figure("fig03_wall_and_contact_stress",
+                    "Fig. 3: stresses from the walls and from the contacts, " + fines_label(s.fines_content) +
+                        ", σ_c = " + kpa_label(s.confining_pressure),
+                    "Deviator q (top) and mean stress p (bottom) along one test, from the wall forces (lines) and "
+                    "from the contact force tensor (dashed); they coincide when the test is quasi-static.",
+                    {panel(kAxialStrainLabel, "deviator q (kPa)"), panel(kAxialStrainLabel, "mean stress p (kPa)")});
+  const std::vector<double> strain = scaled(s.history.column("axial_strain"), 100);
+  f.series.push_back(series("q, walls", Series::Style::lines, strain, scaled(s.history.column("q"), 1 / kPa), 0));
+  f.series.push_back(
+      series("q, contacts", Series::Style::dashed, strain, scaled(s.history.column("q_contacts"), 1 / kPa), 0));
+  f.series.push_back(series("p, walls", Series::Style::lines, strain, scaled(s.history.column("p"), 1 / kPa), 1));
+  f.series.push_back(
+      series("p, contacts", Series::Style::dashed, strain, scaled(s.history.column("p_contacts"), 1 / kPa), 1));
+  return f;
+}
+
 // Fig. 10 at one pressure: stress ratio and volumetric strain per f_c.
 Figure stress_ratio_curves(const StudyInputs& study, double pressure) {
   Figure f = figure("fig10_stress_ratio_" + kpa_stem(pressure),
@@ -410,6 +431,11 @@ FigurePlan study_figures(const StudyInputs& study, const Published& published, c
     for (double p : curve_pressures) plan.figures.push_back(stress_ratio_curves(study, p));
     plan.figures.push_back(peak_figure(study));
     const std::vector<double> fines = chosen_subnetwork_fines(study, settings);
+    // Fig. 3 for one test: the largest chosen fines content (the study's
+    // 20 %; f_c = 0 without fines) at the highest curve pressure.
+    const double fig3_fines = fines.empty() ? sheared_fines(study).front() : fines.back();
+    if (const ShearRun* s = shear_at(study, fig3_fines, curve_pressures.back()))
+      plan.figures.insert(plan.figures.begin(), wall_and_contact_stress(*s));
     if (fines.empty()) plan.not_drawn.push_back("Figs. 14, 15: need shear tests with fines");
     for (double p : curve_pressures)
       for (double f : fines)

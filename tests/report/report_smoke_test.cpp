@@ -72,6 +72,7 @@ std::map<std::string, std::size_t> expected_series(const std::string& fit_h5) {
   const std::size_t eq9 = io::list_groups(fit_h5, "/eq9").size();
   const bool eq10 = io::read_quantity(fit_h5, "eq10_fitted").at(0) != 0;
   std::map<std::string, std::size_t> e = {
+      {"fig03_wall_and_contact_stress", 4},  // f_c = 0.1 at 200 kPa: q and p, walls and contacts
       {"fig05_void_ratio", 2},           {"fig07_skeleton_void_ratio", 2},
       {"fig08_fines_rattlers", 1},       // f_c = 0 has no fines
       {"fig09_void_ratios_vs_fines", 4},  // e, e* at 50 and 400 kPa

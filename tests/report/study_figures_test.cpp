@@ -47,6 +47,16 @@ TEST(StudyFigures, ConsolidationAndShearFiguresWithoutMicroOrFit) {
   EXPECT_EQ(fig10.series_in_panel(1), 3u);
   EXPECT_DOUBLE_EQ(fig10.series[0].x.back(), 5.0);  // axial strain in %
   EXPECT_NO_THROW(find(plan, "fig10_stress_ratio_20kpa"));
+  // Fig. 3: the 20 % test at 200 kPa, walls and contacts, q above and p below.
+  const Figure& fig3 = find(plan, "fig03_wall_and_contact_stress");
+  ASSERT_EQ(fig3.series.size(), 4u);
+  EXPECT_EQ(fig3.series_in_panel(0), 2u);
+  EXPECT_NE(fig3.title.find("20%"), std::string::npos) << fig3.title;
+  EXPECT_NE(fig3.title.find("200 kPa"), std::string::npos) << fig3.title;
+  const ShearRun& test = study.shears.back();  // sorted: f_c 20 %, then 1000 kPa last
+  EXPECT_EQ(test.confining_pressure, 1000e3);
+  EXPECT_DOUBLE_EQ(fig3.series[2].y[0], 200.0);  // p at the start: sigma_c, in kPa
+  EXPECT_DOUBLE_EQ(fig3.series[1].y[4], 0.99 * fig3.series[0].y[4]);
   // Fig. 12 without a fit: the points only, at every pressure.
   const Figure& fig12 = find(plan, "fig12_peak_stress_ratio");
   ASSERT_EQ(fig12.series.size(), 3u);

@@ -53,10 +53,14 @@ inline StudyInputs synthetic_study(const std::vector<double>& fines, const std::
       std::vector<std::vector<double>> rows;
       for (int i = 0; i <= 10; ++i) {
         const double e = 0.005 * i, eta = r.peak_stress_ratio * (i <= 4 ? i / 4.0 : 1 - 0.02 * (i - 4));
-        rows.push_back({e, eta, -0.1 * e, eta, 0.8 * eta, 0.15 * eta, 0.01 * eta, 0.04 * eta});
+        // p rises with q in a drained test (dp = dq / 3); the contacts' a little below the walls'.
+        const double q = eta * p * 1e3 / (1 - eta / 3), mean = p * 1e3 + q / 3;
+        rows.push_back({e, eta, -0.1 * e, eta, 0.8 * eta, 0.15 * eta, 0.01 * eta, 0.04 * eta, q, mean, 0.99 * q,
+                        0.99 * mean});
       }
       r.history = table({"axial_strain", "stress_ratio", "volumetric_strain", "stress_ratio_contacts",
-                         "stress_ratio_cc", "stress_ratio_cf", "stress_ratio_ff", "stress_ratio_walls"},
+                         "stress_ratio_cc", "stress_ratio_cf", "stress_ratio_ff", "stress_ratio_walls", "q", "p",
+                         "q_contacts", "p_contacts"},
                         rows);
       s.shears.push_back(r);
       s.files.push_back({r.input, "shear.h5", "triax-shear", "v1", "5ea5"});
