@@ -67,7 +67,13 @@ ConvergenceRun read_run(const std::string& path, std::size_t k) {
   if (states.empty()) throw InputError(label(k, path) + ": a shear test without /states (the cell size needs one)");
   const std::vector<double> radius = io::read_quantity(path, "/states/" + states.front() + "/particles/radius");
   if (radius.empty()) throw InputError(label(k, path) + ": a state without particles");
-  r.cell_over_d_max = attribute(path, "initial_height") / (2.0 * *std::max_element(radius.begin(), radius.end()));
+  // The cell's size as the pack states it, the cube root of its volume (a
+  // small cell packs a little taller than wide): the volume from the
+  // solids and the void ratio at the start of the shear.
+  double solids = 0.0;
+  for (double r_i : radius) solids += 4.0 / 3.0 * M_PI * r_i * r_i * r_i;
+  r.cell_over_d_max = std::cbrt(solids * (1.0 + r.initial_void_ratio)) /
+                      (2.0 * *std::max_element(radius.begin(), radius.end()));
   return r;
 }
 
@@ -172,11 +178,10 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
     g.final_stress_ratio_mean = mean(eta_end);
     g.final_volumetric_strain_mean = mean(epsv_end);
   }
-  // One test's groups are neighbours once sorted by the first run's fines
-  // content; the references are looked up among them.
+  // Test ids follow the first run's fines content and pressure.
   std::sort(groups.begin(), groups.end(), [](const ConvergenceGroup& a, const ConvergenceGroup& b) {
-    return std::make_tuple(a.fines_content, a.pressure_kpa, a.cell_over_d_max, -a.inertial_number) <
-           std::make_tuple(b.fines_content, b.pressure_kpa, b.cell_over_d_max, -b.inertial_number);
+    return std::make_tuple(a.test, a.cell_over_d_max, -a.inertial_number) <
+           std::make_tuple(b.test, b.cell_over_d_max, -b.inertial_number);
   });
   for (ConvergenceGroup& g : groups) {
     const ConvergenceGroup* slowest = &g;
@@ -293,9 +298,9 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
   Figure size;
   size.name = "convergence_size";
   size.title = "Peak stress ratio against the cell size";
-  size.caption = "Mean peak stress ratio of the seeds at each cell size (edge at the start of the shear over the "
-                 "largest diameter), with ±1 sample standard deviation; one inertial number per line.";
-  size.panels = {Panel{Axis{"cell edge / d_max", false, {}, {}}, Axis{"peak stress ratio", false, {}, {}}, {}}};
+  size.caption = "Mean peak stress ratio of the seeds at each cell size (cube root of the cell volume at the start "
+                 "of the shear over the largest diameter), with ±1 sample standard deviation; one inertial number per line.";
+  size.panels = {Panel{Axis{"cell size / d_max", false, {}, {}}, Axis{"peak stress ratio", false, {}, {}}, {}}};
   for (const auto& [key, list] : by_rate) {
     if (list.size() < 2) continue;
     const std::string title =

@@ -24,7 +24,7 @@ struct ConvergenceRun {
   // for a test run at a given rate, the largest the test recorded.
   double inertial_number = 0;
   double strain_rate = 0;         // 1/s
-  double cell_over_d_max = 0;     // cell height at the start of the shear / largest diameter
+  double cell_over_d_max = 0;     // cube root of the cell volume at the start of the shear / largest diameter
   long particles = 0;
   double initial_void_ratio = 0;  // at the start of the shear
   double peak_stress_ratio = 0, peak_axial_strain = 0;
@@ -56,7 +56,8 @@ struct ConvergenceGroup {
   double peak_minus_slowest = 0, peak_minus_largest = 0;
 };
 
-// Sorted by fines content, pressure, cell size, then I decreasing.
+// Sorted by test (fines content and pressure, in that order), cell size,
+// then I decreasing.
 std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<ConvergenceRun>& runs, double fines_tolerance);
 
 struct ConvergencePlan {
