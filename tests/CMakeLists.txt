@@ -79,13 +79,16 @@ triax_test(pipeline_test LIBS triax_pipeline SOURCES
   pipeline/golden_test.cpp
   pipeline/interrupt_test.cpp
   pipeline/job_test.cpp
+  pipeline/lock_file_test.cpp
   pipeline/plan_errors_test.cpp
   pipeline/plan_graph_test.cpp
   pipeline/plan_test.cpp
+  pipeline/program_lookup_test.cpp
+  pipeline/run_key_test.cpp
   pipeline/slurm_test.cpp
   pipeline/status_test.cpp
   pipeline/show_run_test.cpp
-  pipeline/store_parts_test.cpp
+  pipeline/store_test.cpp
 )
 
 # The runner's tests run triax-fake-stage, a stand-in stage program that
