@@ -227,7 +227,7 @@ ReportContent convergence_content(io::Config& config, const StageOptions& option
                         " triax-shear artifacts in " + std::to_string(groups->size()) +
                         " groups): where the peak stress ratio stops moving tells how fast and how small a run "
                         "may be and still give the study's numbers (README, \"How close to the paper\").",
-                    "Numbers of a test are followed by [k]: --in[k] in the inputs table, with its hash and the "
+                    "The table of every test gives each its [k]: --in[k] in the inputs table, with its hash and the "
                     "version of the program that wrote it."};
   c.page.tables = std::move(plan.tables);
   c.page.figures = std::move(plan.figures);
