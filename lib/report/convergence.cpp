@@ -17,22 +17,7 @@
 namespace triax::report {
 namespace {
 
-constexpr const char* kNone = "—";
 constexpr double kSameCell = 0.10;  // relative: cells closer than this are one size
-
-std::string number(double v, int significant = 4) {
-  if (!std::isfinite(v)) return kNone;
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*g", significant, v);
-  return text;
-}
-
-std::string signed_number(double v, int decimals = 3) {
-  if (!std::isfinite(v)) return kNone;
-  char text[48];
-  std::snprintf(text, sizeof text, "%+.*f", decimals, v);
-  return text;
-}
 
 std::string label(std::size_t k, const std::string& path) { return "--in[" + std::to_string(k) + "] " + path; }
 

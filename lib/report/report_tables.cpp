@@ -14,17 +14,10 @@ namespace {
 
 constexpr double kPa = 1e3;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-const char* const kNone = "—";
 // The reference study's goal (README, "How close to the paper"): every peak
 // within 0.05 of the published Eq. 10.
 constexpr double kEq10Goal = 0.05;
 
-std::string number(double v, int significant = 4) {
-  if (!std::isfinite(v)) return kNone;
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*g", significant, v);
-  return text;
-}
 
 std::string with_error(const FitParameter& p) { return number(p.value, 5) + " ± " + number(p.stderr_, 2); }
 
@@ -197,10 +190,8 @@ TextTable eq10_distance_table(const StudyInputs& study, const Published& publish
     largest = std::max(largest, std::abs(d));
     sum += std::abs(d);
     if (std::abs(d) <= kEq10Goal) ++within;
-    char diff[32];
-    std::snprintf(diff, sizeof diff, "%+.3f", d);
     t.rows.push_back({percent(s.fines_content), number(s.confining_pressure / kPa),
-                      cited(s.peak_stress_ratio, long(s.input)), number(paper, 4), diff});
+                      cited(s.peak_stress_ratio, long(s.input)), number(paper, 4), signed_number(d)});
   }
   if (!study.shears.empty())
     t.note = "Eq. 10 with the published parameters (Sec. 3.3) at each test's own f_c and σ_c. " +
@@ -249,6 +240,22 @@ TextTable eq10_table(const FitRun& fit, const Published& published) {
 }
 
 }  // namespace
+
+const char* const kNone = "—";
+
+std::string number(double v, int significant) {
+  if (!std::isfinite(v)) return kNone;
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*g", significant, v);
+  return text;
+}
+
+std::string signed_number(double v, int decimals) {
+  if (!std::isfinite(v)) return kNone;
+  char text[48];
+  std::snprintf(text, sizeof text, "%+.*f", decimals, v);
+  return text;
+}
 
 std::string cited(double value, long input, int significant) {
   if (!std::isfinite(value)) return kNone;

@@ -36,6 +36,12 @@ struct ReportTables {
 
 ReportTables report_tables(const StudyInputs& study, const Published& published, double fines_tolerance);
 
+// Table cells: "0.5731" to `significant` digits, "+0.012" to `decimals`
+// places (a difference); "—" for NaN or infinity.
+std::string number(double value, int significant = 4);
+std::string signed_number(double value, int decimals = 3);
+extern const char* const kNone;
+
 // "0.5731 [4]": a value with its source input; "—" for NaN.
 std::string cited(double value, long input, int significant = 4);
 
