@@ -30,10 +30,10 @@ runs:
     quantities:
       void_ratio: 0.8139174885063208
   report:
-    output: "3434563c0ee1e30a"
+    output: "47f211a7fa05dbf4"
     quantities:
-      /compared/run: [0.9941031320771296, .nan, 0.8139174885063208, .nan, .nan, .nan, .nan, .nan, .nan, 1.0306627130466313, .nan, .nan, .nan, .nan, .nan, .nan, .nan, .nan, .nan, .nan]
-      /figures/series: [4, 2, 2, 1, 4, 2, 4, 4, 4, 6, 6, 2, 6, 2]
+      /compared/run: [0.9941031320771296, .nan, 0.8139174885063208, .nan, .nan, .nan, .nan, .nan, .nan, 1.0306627130466313, .nan, .nan, .nan, .nan, .nan, .nan, .nan, .nan, .nan, .nan, .nan, .nan]
+      /figures/series: [4, 2, 2, 1, 4, 2, 4, 4, 4, 6, 6, 8, 6, 2]
       /peaks/peak_stress_ratio: [1.2300611257691298, 0.9537307024302288, 1.0306627130466313, 0.8251210002318315, 1.2963949272970825, 1.1630188595834479, 0.8706416837411544, 1.0761380008224573]
   shear[f=0.0,p=100]:
     output: "677bc11b027e59f1"

@@ -35,6 +35,7 @@ add_library(triax_report STATIC
   report_tables.cpp
   study_figures.cpp
   study_inputs.cpp
+  subnetwork_shares.cpp
 )
 target_include_directories(triax_report PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 # fit for the criteria's formulas (the fitted curves), io for the artifacts.

@@ -8,6 +8,7 @@
 
 #include "fit/criteria.hpp"
 #include "report/study_figures.hpp"
+#include "report/subnetwork_shares.hpp"
 
 namespace triax::report {
 namespace {
@@ -116,15 +117,16 @@ TextTable specimens_table(const StudyInputs& study, const Published& published, 
 
 // This run's value of a quoted quantity, with its input.
 AtPressure run_value(const StudyInputs& study, const Quote& q, double tolerance) {
-  if (q.quantity == "peak_stress_ratio" || q.quantity == "stress_ratio_cf_at_peak") {
+  // The sub-network quotes in the paper's own form (subnetwork_shares.hpp).
+  if (q.quantity == "peak_stress_ratio" || q.quantity == "stress_ratio_cf_at_peak" ||
+      q.quantity == "stress_ratio_cf_share_at_peak") {
     const ShearRun* s = shear_near(study, q.fines_content, q.confining_pressure_kpa, tolerance);
     if (!s) return {};
     if (q.quantity == "peak_stress_ratio") return {s->peak_stress_ratio, s->confining_pressure, long(s->input)};
-    const std::vector<double> strain = s->history.column("axial_strain"), cf = s->history.column("stress_ratio_cf");
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < strain.size(); ++i)
-      if (std::abs(strain[i] - s->peak_axial_strain) < std::abs(strain[best] - s->peak_axial_strain)) best = i;
-    return {strain.empty() ? nan : cf[best], s->confining_pressure, long(s->input)};
+    if (s->history.rows() == 0) return {nan, s->confining_pressure, long(s->input)};
+    const SubnetworkShares at = paper_subnetwork_ratios(*s);
+    return {q.quantity == "stress_ratio_cf_at_peak" ? at.cf : at.share("cf"), s->confining_pressure,
+            long(s->input)};
   }
   const ConsolidationRun* c = consolidation_at(study, q.fines_content, tolerance);
   if (!c || !c->path.has(q.quantity)) return {};

@@ -1,6 +1,7 @@
 #include "report/study_figures.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,6 +9,7 @@
 
 #include "fit/criteria.hpp"
 #include "io/checkpoint_file.hpp"
+#include "report/subnetwork_shares.hpp"
 
 namespace triax::report {
 namespace {
@@ -292,30 +294,46 @@ Figure subnetwork_curves(const StudyInputs& study, const ShearRun& s) {
   return f;
 }
 
-// The history row nearest the peak's axial strain.
-std::size_t peak_row(const ShearRun& s) {
-  const std::vector<double> strain = s.history.column("axial_strain");
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < strain.size(); ++i)
-    if (std::abs(strain[i] - s.peak_axial_strain) < std::abs(strain[best] - s.peak_axial_strain)) best = i;
-  return best;
-}
-
-// Fig. 15: CC and CF stress ratios at the peak against pressure.
-Figure subnetworks_at_peak(const StudyInputs& study, const std::vector<double>& fines_list) {
+// Fig. 15 the paper's way (Eqs. 6-8): eta^k = q^k / p with q^k the von
+// Mises form sqrt(3/2 s^k : s^k) of each ball-ball network and p the
+// whole specimen's; the paper takes the three to sum to the total, so a
+// network's share of the strength is eta^k over the three's sum. The
+// axial-deviator form (which closes exactly with the walls) is Fig. 14's.
+Figure subnetworks_at_peak(const StudyInputs& study, const Published& published,
+                           const std::vector<double>& fines_list) {
   Figure f = figure("fig15_subnetworks_at_peak", "Fig. 15: sub-network stress ratios at the peak",
-                    "Stress ratio carried by coarse-coarse and coarse-fine contacts at the peak of each test.",
-                    {panel(kPressureLabel, "stress ratio q^k / p at the peak", true)});
+                    "At the peak of each test, in the paper's form (Eqs. 6-8: q^k the von Mises deviator of a "
+                    "network's stress, over the specimen's p): the stress ratio of the C-C, C-F and F-F networks "
+                    "(top) and each one's share of their sum (bottom), with the values Sec. 3.2 quotes.",
+                    {panel(kPressureLabel, "η^k = q^k / p at the peak", true),
+                     panel(kPressureLabel, "share of Σ η^k (%)", true)});
+  static constexpr std::array<std::pair<const char*, const char*>, 3> kNetworks = {
+      std::pair{"cc", "C-C"}, std::pair{"cf", "C-F"}, std::pair{"ff", "F-F"}};
   for (double fines : fines_list)
-    for (const auto& [column, title] : {std::pair{"stress_ratio_cc", "C-C"}, std::pair{"stress_ratio_cf", "C-F"}}) {
-      Series s = series(std::string(title) + ", " + fines_label(fines), Series::Style::linespoints, {}, {});
-      for (const ShearRun& r : study.shears)
-        if (r.fines_content == fines && r.history.rows() > 0) {
-          s.x.push_back(r.confining_pressure / kPa);
-          s.y.push_back(r.history.column(column)[peak_row(r)]);
-        }
-      f.series.push_back(std::move(s));
-    }
+    for (std::size_t panel_index : {std::size_t{0}, std::size_t{1}})
+      for (const auto& [name, title] : kNetworks) {
+        Series s = series(std::string(title) + ", " + fines_label(fines), Series::Style::linespoints, {}, {},
+                          panel_index);
+        for (const ShearRun& r : study.shears)
+          if (r.fines_content == fines && r.history.rows() > 0) {
+            const SubnetworkShares at = paper_subnetwork_ratios(r);
+            s.x.push_back(r.confining_pressure / kPa);
+            s.y.push_back(panel_index == 0 ? at.ratio(name) : 100 * at.share(name));
+          }
+        f.series.push_back(std::move(s));
+      }
+  // The quotes are of one fines content (Sec. 3.2: 20 %).
+  Series ratio = series("", Series::Style::points, {}, {}, 0);
+  Series share = series("", Series::Style::points, {}, {}, 1);
+  for (const Quote& q : published.quotes) {
+    if (q.quantity == "stress_ratio_cf_at_peak")
+      ratio.x.push_back(q.confining_pressure_kpa), ratio.y.push_back(q.value);
+    if (q.quantity == "stress_ratio_cf_share_at_peak")
+      share.x.push_back(q.confining_pressure_kpa), share.y.push_back(100 * q.value);
+    if (q.quantity.rfind("stress_ratio_cf_", 0) == 0) ratio.title = share.title = "paper, C-F, " + fines_label(q.fines_content);
+  }
+  if (!ratio.x.empty()) f.series.push_back(std::move(ratio));
+  if (!share.x.empty()) f.series.push_back(std::move(share));
   return f;
 }
 
@@ -440,7 +458,7 @@ FigurePlan study_figures(const StudyInputs& study, const Published& published, c
     for (double p : curve_pressures)
       for (double f : fines)
         if (const ShearRun* s = shear_at(study, f, p)) plan.figures.push_back(subnetwork_curves(study, *s));
-    if (!fines.empty()) plan.figures.push_back(subnetworks_at_peak(study, fines));
+    if (!fines.empty()) plan.figures.push_back(subnetworks_at_peak(study, published, fines));
   }
   if (!study.fit) {
     plan.not_drawn.push_back("Figs. 17, 18: need a triax-fit artifact");

@@ -82,7 +82,7 @@ std::map<std::string, std::size_t> expected_series(const std::string& fit_h5) {
       {"fig12_peak_stress_ratio", 2 + eq9},
       {"fig14_subnetworks_fc10_50kpa", 6},  // all, CC, CF, FF, walls + f_c = 0
       {"fig14_subnetworks_fc10_200kpa", 6},
-      {"fig15_subnetworks_at_peak", 2},  // CC and CF of f_c = 0.1
+      {"fig15_subnetworks_at_peak", 8},  // CC, CF, FF of f_c = 0.1, ratio and share, + the paper's
   };
   if (eq9 > 0) e["fig17_eq9_parameters"] = 4 + (eq10 ? 2 : 0);
   if (eq10) e["fig18_eq10_surface"] = 2;

@@ -52,6 +52,29 @@ TEST(ReportTables, RunValuesBesideThePapersWithTheirInputs) {
   EXPECT_EQ(inputs.rows[0][3], "00c0");
 }
 
+// Fig. 15's quotes are in the paper's form (Eqs. 6-8): the von Mises
+// column at the peak row and its share of the three networks' sum, not
+// the axial-deviator column (0.15 eta in the synthetic study).
+TEST(ReportTables, SubnetworkQuotesAreInThePapersForm) {
+  const StudyInputs study = testing::synthetic_study({0.2}, {10, 1000});
+  const ReportTables t = report_tables(study, published(), 0.01);
+  int seen = 0;
+  for (const ComparedValue& c : t.compared) {
+    if (c.quantity == "stress_ratio_cf_at_peak" && c.confining_pressure_kpa == 10) {
+      EXPECT_DOUBLE_EQ(c.run, 0.16 * testing::synthetic_peak(0.2, 10));
+      EXPECT_DOUBLE_EQ(c.published, 0.15);
+      ++seen;
+    }
+    if (c.quantity == "stress_ratio_cf_share_at_peak" && c.confining_pressure_kpa == 1000) {
+      EXPECT_DOUBLE_EQ(c.run, 0.16 / (0.82 + 0.16 + 0.02));
+      EXPECT_DOUBLE_EQ(c.published, 0.211);
+      EXPECT_EQ(c.input, 2);  // the consolidation, then 10 kPa, then 1000 kPa
+      ++seen;
+    }
+  }
+  EXPECT_EQ(seen, 2);
+}
+
 TEST(ReportTables, EveryPeakBesideThePublishedEq10) {
   const StudyInputs study = testing::synthetic_study({0.0, 0.2}, {10, 200});
   const ReportTables tables = report_tables(study, published(), 0.01);

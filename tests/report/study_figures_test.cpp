@@ -67,10 +67,20 @@ TEST(StudyFigures, ConsolidationAndShearFiguresWithoutMicroOrFit) {
   ASSERT_EQ(fig14.series.size(), 6u);
   EXPECT_EQ(fig14.series.back().title, "all contacts, f_c = 0%");
   EXPECT_NO_THROW(find(plan, "fig14_subnetworks_fc10_20kpa"));
-  // Fig. 15: C-C and C-F at the peak row (axial strain 0.02).
+  // Fig. 15 in the paper's form: the von Mises columns at the peak row
+  // (axial strain 0.02), C-C, C-F, F-F ratios then shares, per chosen f_c
+  // (10 % and 20 %), then the paper's C-F values and shares.
   const Figure& fig15 = find(plan, "fig15_subnetworks_at_peak");
-  ASSERT_EQ(fig15.series.size(), 4u);
-  EXPECT_DOUBLE_EQ(fig15.series[1].y[0], 0.15 * testing::synthetic_peak(0.1, 20));
+  ASSERT_EQ(fig15.series.size(), 2 * 6u + 2);
+  EXPECT_EQ(fig15.series[1].title, "C-F, f_c = 10%");
+  EXPECT_DOUBLE_EQ(fig15.series[1].y[0], 0.16 * testing::synthetic_peak(0.1, 20));
+  EXPECT_EQ(fig15.series[4].panel, 1u);
+  EXPECT_DOUBLE_EQ(fig15.series[4].y[0], 100 * 0.16 / (0.82 + 0.16 + 0.02));
+  EXPECT_EQ(fig15.series[12].title, "paper, C-F, f_c = 20%");
+  EXPECT_EQ(fig15.series[12].x, (std::vector<double>{10, 1000}));
+  ASSERT_EQ(fig15.series[13].y.size(), 2u);
+  EXPECT_DOUBLE_EQ(fig15.series[13].y[0], 14.6);
+  EXPECT_DOUBLE_EQ(fig15.series[13].y[1], 21.1);
   // Nothing without its artifacts, and the report says so.
   for (const Figure& f : plan.figures) EXPECT_NE(f.name.rfind("fig06", 0), 0u) << f.name;
   EXPECT_EQ(plan.not_drawn.size(), 2u);  // Fig. 6 (micro) and Figs. 17, 18 (fit)

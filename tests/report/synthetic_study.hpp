@@ -55,12 +55,14 @@ inline StudyInputs synthetic_study(const std::vector<double>& fines, const std::
         const double e = 0.005 * i, eta = r.peak_stress_ratio * (i <= 4 ? i / 4.0 : 1 - 0.02 * (i - 4));
         // p rises with q in a drained test (dp = dq / 3); the contacts' a little below the walls'.
         const double q = eta * p * 1e3 / (1 - eta / 3), mean = p * 1e3 + q / 3;
+        // The von Mises forms a little above the axial ones (they need not sum to the total).
         rows.push_back({e, eta, -0.1 * e, eta, 0.8 * eta, 0.15 * eta, 0.01 * eta, 0.04 * eta, q, mean, 0.99 * q,
-                        0.99 * mean});
+                        0.99 * mean, 0.82 * eta, 0.16 * eta, 0.02 * eta});
       }
       r.history = table({"axial_strain", "stress_ratio", "volumetric_strain", "stress_ratio_contacts",
                          "stress_ratio_cc", "stress_ratio_cf", "stress_ratio_ff", "stress_ratio_walls", "q", "p",
-                         "q_contacts", "p_contacts"},
+                         "q_contacts", "p_contacts", "stress_ratio_cc_von_mises", "stress_ratio_cf_von_mises",
+                         "stress_ratio_ff_von_mises"},
                         rows);
       s.shears.push_back(r);
       s.files.push_back({r.input, "shear.h5", "triax-shear", "v1", "5ea5"});
