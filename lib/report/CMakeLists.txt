@@ -22,6 +22,15 @@ if(EXISTS ${TRIAX_TABLE3_MEASURED})
 else()
   set(TRIAX_TABLE3_MEASURED_CSV "fines_content,coarse_count,fine_count,cell_over_d_max,void_ratio,void_ratio_paper,steps,seed,size_spread\n")
 endif()
+# The reference study's peaks (its report's peaks.csv, committed with it):
+# a study report sets its own beside them; a header alone until blessed.
+set(TRIAX_REFERENCE_PEAKS ${CMAKE_SOURCE_DIR}/golden/reference/peaks.csv)
+if(EXISTS ${TRIAX_REFERENCE_PEAKS})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIAX_REFERENCE_PEAKS})
+  file(READ ${TRIAX_REFERENCE_PEAKS} TRIAX_REFERENCE_PEAKS_CSV)
+else()
+  set(TRIAX_REFERENCE_PEAKS_CSV "fines_content,confining_pressure_kpa,peak_stress_ratio,peak_axial_strain\n")
+endif()
 configure_file(published_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/published_data.cpp @ONLY)
 
 add_library(triax_report STATIC

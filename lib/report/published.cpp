@@ -17,6 +17,7 @@ extern const char* const kTable3Csv;
 extern const char* const kEq10Yaml;
 extern const char* const kQuotesCsv;
 extern const char* const kTable3MeasuredCsv;
+extern const char* const kReferencePeaksCsv;
 
 namespace {
 
@@ -93,6 +94,17 @@ std::vector<Table3Measured> parse_table3_measured(const std::string& csv, const 
   return table;
 }
 
+const char* const kPeaksCsvHeader = "fines_content,confining_pressure_kpa,peak_stress_ratio,peak_axial_strain";
+
+std::vector<ReferencePeak> parse_reference_peaks(const std::string& csv, const std::string& origin) {
+  const std::vector<std::string> columns = io::split_csv_line(kPeaksCsvHeader);
+  std::vector<ReferencePeak> peaks;
+  for (const auto& row : csv_rows(csv, origin, columns))
+    peaks.push_back({number(row, 0, origin, columns), number(row, 1, origin, columns), number(row, 2, origin, columns),
+                     number(row, 3, origin, columns)});
+  return peaks;
+}
+
 Eq10Published parse_eq10(const std::string& yaml, const std::string& origin) {
   YAML::Node root;
   try {
@@ -142,6 +154,7 @@ const Published& published() {
       p.eq10 = parse_eq10(kEq10Yaml, "data/eq10_published_fit.yaml");
       p.quotes = parse_quotes(kQuotesCsv, "data/published_quotes.csv");
       p.table3_measured = parse_table3_measured(kTable3MeasuredCsv, "golden/table3.csv");
+      p.reference_peaks = parse_reference_peaks(kReferencePeaksCsv, "golden/reference/peaks.csv");
       p.origin = "data/ (compiled into triax-report)";
       return p;
     } catch (const InputError& e) {

@@ -27,6 +27,14 @@ struct Table3Measured {
   double size_spread = 0;
 };
 
+// One peak of the reference study (golden/reference/peaks.csv, written by
+// its report: pipeline/reference.yaml), which other runs' reports (the
+// demo's) set beside their own.
+struct ReferencePeak {
+  double fines_content = 0, confining_pressure_kpa = 0;
+  double peak_stress_ratio = 0, peak_axial_strain = 0;
+};
+
 struct Eq10Published {
   double A = 0, a_f_kpa = 0, b_f_kpa = 0, c_f = 0, eta_f = 0, r2 = 0;
 };
@@ -47,6 +55,7 @@ struct Published {
   Eq10Published eq10;
   std::vector<Quote> quotes;
   std::vector<Table3Measured> table3_measured;  // golden/table3.csv, maybe empty
+  std::vector<ReferencePeak> reference_peaks;   // golden/reference/peaks.csv, maybe empty
   std::string origin;  // where the text came from, e.g. "data/ (compiled in)"
 };
 
@@ -59,5 +68,10 @@ std::vector<Table3Row> parse_table3(const std::string& csv, const std::string& o
 Eq10Published parse_eq10(const std::string& yaml, const std::string& origin);
 std::vector<Quote> parse_quotes(const std::string& csv, const std::string& origin);
 std::vector<Table3Measured> parse_table3_measured(const std::string& csv, const std::string& origin);
+std::vector<ReferencePeak> parse_reference_peaks(const std::string& csv, const std::string& origin);
+
+// The header of peaks.csv, which a study report writes and
+// parse_reference_peaks reads.
+extern const char* const kPeaksCsvHeader;
 
 }  // namespace triax::report

@@ -264,12 +264,50 @@ std::string cited(double value, long input, int significant) {
   return number(value, significant) + (input >= 0 ? " [" + std::to_string(input) + "]" : "");
 }
 
+// Each peak beside the reference study's at the same (f_c, sigma_c)
+// (golden/reference/peaks.csv): how far a cheaper run (the demo) is from
+// the tier measured to be near converged.
+TextTable reference_distance_table(const StudyInputs& study, const Published& published, double fines_tolerance) {
+  TextTable t{"Peaks beside the reference study",
+              {"f_c", "σ_c (kPa)", "peak η (this run)", "peak η (reference)", "difference"},
+              {},
+              ""};
+  double largest = 0.0, sum = 0.0, signed_sum = 0.0;
+  for (const ShearRun& s : study.shears)
+    for (const ReferencePeak& r : published.reference_peaks)
+      if (std::abs(r.fines_content - s.fines_content) <= fines_tolerance &&
+          std::abs(r.confining_pressure_kpa * kPa - s.confining_pressure) <= 1e-6 * s.confining_pressure) {
+        const double d = s.peak_stress_ratio - r.peak_stress_ratio;
+        largest = std::max(largest, std::abs(d));
+        sum += std::abs(d);
+        signed_sum += d;
+        t.rows.push_back({percent(s.fines_content), number(s.confining_pressure / kPa),
+                          cited(s.peak_stress_ratio, long(s.input)), number(r.peak_stress_ratio, 4),
+                          signed_number(d)});
+        break;
+      }
+  const std::string source =
+      "The reference study (pipeline/reference.yaml; its peaks in golden/reference/peaks.csv, compiled in) "
+      "at the same fines content and pressure. ";
+  if (t.rows.empty()) {
+    t.note = source + "No test of this run shares a fines content and pressure with it.";
+  } else {
+    const double n = static_cast<double>(t.rows.size());
+    t.note = source + std::to_string(t.rows.size()) + " of " + std::to_string(study.shears.size()) +
+             " tests have a match; the largest distance is " + number(largest, 3) + ", the mean " +
+             number(sum / n, 3) + " (signed: " + signed_number(signed_sum / n) + ").";
+  }
+  return t;
+}
+
 ReportTables report_tables(const StudyInputs& study, const Published& published, double fines_tolerance) {
   ReportTables r;
   r.tables.push_back(specimens_table(study, published, fines_tolerance, r.compared));
   if (!study.shears.empty()) {
     r.tables.push_back(peaks_table(study));
     r.tables.push_back(eq10_distance_table(study, published));
+    if (!published.reference_peaks.empty())
+      r.tables.push_back(reference_distance_table(study, published, fines_tolerance));
   }
   r.tables.push_back(quotes_table(study, published, fines_tolerance, r.compared));
   if (study.fit) {
@@ -278,6 +316,17 @@ ReportTables report_tables(const StudyInputs& study, const Published& published,
   }
   r.tables.push_back(inputs_table(study));
   return r;
+}
+
+std::string peaks_csv(const StudyInputs& study) {
+  std::string csv = std::string(kPeaksCsvHeader) + "\n";
+  char line[160];
+  for (const ShearRun& s : study.shears) {
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g\n", s.fines_content, s.confining_pressure / kPa,
+                  s.peak_stress_ratio, s.peak_axial_strain);
+    csv += line;
+  }
+  return csv;
 }
 
 }  // namespace triax::report

@@ -36,6 +36,11 @@ struct ReportTables {
 
 ReportTables report_tables(const StudyInputs& study, const Published& published, double fines_tolerance);
 
+// Every test's peak as CSV (kPeaksCsvHeader, values to 17 digits): the
+// study report's peaks.csv; the reference study's is compiled in
+// (Published::reference_peaks).
+std::string peaks_csv(const StudyInputs& study);
+
 // Table cells: "0.5731" to `significant` digits, "+0.012" to `decimals`
 // places (a difference); "—" for NaN or infinity.
 std::string number(double value, int significant = 4);

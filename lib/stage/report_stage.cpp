@@ -8,6 +8,9 @@
 #include <functional>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "dem/input_error.hpp"
 #include "io/config.hpp"
@@ -49,7 +52,8 @@ bool is_replaceable_report_folder(const fs::path& folder) {
         const std::string ext = f.path().extension().string();
         if (!f.is_regular_file() || (ext != ".svg" && ext != ".png" && ext != ".gp")) return false;
       }
-    } else if (!e.is_regular_file() || (name != "report.html" && name != "report.md" && name != "report.h5")) {
+    } else if (!e.is_regular_file() ||
+               (name != "report.html" && name != "report.md" && name != "report.h5" && name != "peaks.csv")) {
       return false;
     }
   }
@@ -134,6 +138,7 @@ std::vector<std::string> summary(const report::StudyInputs& study, const report:
 struct ReportContent {
   report::ReportPage page;
   std::function<void(io::ArtifactWriter&, const std::vector<report::Figure>&)> write_artifact;
+  std::vector<std::pair<std::string, std::string>> files;  // name and text, beside report.md (peaks.csv)
 };
 
 // Draws the figures (when `gnuplot` is given), writes the page and
@@ -163,6 +168,7 @@ void publish(const StageOptions& options, const io::Config& config, const Report
     }
     io::write_text_atomically((temp / "report.md").string(), report::page_markdown(page));
     io::write_text_atomically((temp / "report.html").string(), report::page_html(page));
+    for (const auto& [name, text] : content.files) io::write_text_atomically((temp / name).string(), text);
 
     io::ArtifactWriter writer((paths.artifact_inside ? temp / "report.h5" : paths.artifact).string(),
                               io::make_provenance(kProgram, config, options.inputs));
@@ -208,6 +214,7 @@ ReportContent study_content(io::Config& config, const StageOptions& options, dou
   c.page.tables = tables->tables;
   c.page.figures = plan.figures;
   c.page.not_drawn = plan.not_drawn;
+  c.files = {{"peaks.csv", report::peaks_csv(*study)}};
   c.write_artifact = [study, tables, &published](io::ArtifactWriter& w, const std::vector<report::Figure>& figures) {
     report::write_report_artifact(w, *study, *tables, figures, published);
   };

@@ -21,6 +21,7 @@
 #include "io/state_file.hpp"
 #include "io/xdmf_check.hpp"
 #include "report/gnuplot.hpp"
+#include "report/published.hpp"
 
 namespace triax::report {
 namespace {
@@ -100,6 +101,11 @@ TEST_F(ReportOnSmoke, TheRunnersReportHasEveryFigureWithItsSeries) {
   for (std::size_t i = 0; i < names.size(); ++i) drawn[names[i]] = static_cast<std::size_t>(series[i]);
   EXPECT_EQ(drawn, expected);
   const std::string md = text_of(report / "report.md"), html = text_of(report / "report.html");
+  // peaks.csv: every test's peak, readable as a reference (and by triax-fit).
+  const std::vector<ReferencePeak> peaks = parse_reference_peaks(text_of(report / "peaks.csv"), "peaks.csv");
+  const std::vector<double> fitted = io::read_quantity((kRuns / "fit" / "out.h5").string(), "/peaks/peak_stress_ratio");
+  ASSERT_EQ(peaks.size(), fitted.size());
+  for (std::size_t i = 0; i < peaks.size(); ++i) EXPECT_EQ(peaks[i].peak_stress_ratio, fitted[i]) << i;
   for (const auto& [name, count] : expected) {
     for (const char* ext : {".svg", ".png", ".gp"}) {
       const fs::path file = report / "figures" / (name + ext);

@@ -90,6 +90,34 @@ TEST(ReportTables, EveryPeakBesideThePublishedEq10) {
   EXPECT_NE(t.note.find("of 4 peaks are within 0.05"), std::string::npos) << t.note;
 }
 
+// A run's peaks.csv read back as the reference (the round trip the
+// compiled-in golden/reference/peaks.csv makes), and a run set beside it.
+TEST(ReportTables, PeaksBesideTheReferenceStudy) {
+  const StudyInputs reference = testing::synthetic_study({0.0, 0.2}, {20, 200});
+  Published with_reference = published();
+  with_reference.reference_peaks = parse_reference_peaks(peaks_csv(reference), "peaks.csv");
+  ASSERT_EQ(with_reference.reference_peaks.size(), 4u);
+  EXPECT_EQ(with_reference.reference_peaks[3].peak_stress_ratio, testing::synthetic_peak(0.2, 200));  // 17 digits
+  EXPECT_EQ(with_reference.reference_peaks[3].confining_pressure_kpa, 200);
+  EXPECT_EQ(with_reference.reference_peaks[3].peak_axial_strain, 0.02);
+  // This run: f_c 0 and 20.1 % (within the tolerance) at 20 and 50 kPa, its peaks 0.1 higher.
+  StudyInputs run = testing::synthetic_study({0.0, 0.201}, {20, 50});
+  for (ShearRun& s : run.shears)
+    s.peak_stress_ratio = testing::synthetic_peak(s.fines_content < 0.1 ? 0 : 0.2, s.confining_pressure / 1e3) + 0.1;
+  const ReportTables tables = report_tables(run, with_reference, 0.01);
+  const TextTable& t = table(tables, "Peaks beside the reference study");
+  ASSERT_EQ(t.rows.size(), 2u);  // 50 kPa is not in the reference
+  EXPECT_EQ(t.rows[1][0], "20.1%");
+  EXPECT_EQ(t.rows[1][4], "+0.100");
+  EXPECT_NE(t.note.find("2 of 4 tests have a match; the largest distance is 0.1, the mean 0.1 (signed: +0.100)"),
+            std::string::npos)
+      << t.note;
+  // Without a blessed reference there is no such table.
+  Published without = published();
+  without.reference_peaks.clear();
+  for (const TextTable& x : report_tables(run, without, 0.01).tables) EXPECT_NE(x.title, t.title);
+}
+
 TEST(ReportPage, MarkdownAndHtmlCarryTablesAndFigures) {
   ReportPage page;
   page.title = "t";
