@@ -1,60 +1,58 @@
 description: >
-  The README's main job: a reduced study. All 7 fines contents of the
-  paper x 5 confining pressures from 10 to 1000 kPa on demo-size specimens
-  (50 coarse spheres and their fines, R = 4), sheared at inertial numbers
-  I <= 1e-3 (up to 10x the quasi-static bound of 1e-4 the paper keeps, the
-  price of minutes instead of days), then the micro-analysis per fines
-  content and the fitted criteria (Eqs. 9 and 10). Cells of 3.7 to 4.5
-  coarse diameters are far below the study's 8: expect the trends, not the
-  study's numbers.
+  The README's main job: a reduced study worth reading. Three fines
+  contents (0, 10 and 20 %) x three confining pressures (20, 200 and
+  1000 kPa: the paper's quoted 20 and 200 among them) with the study's
+  physics and pack (presets/reference.yaml) on the cells the size
+  convergence accepts (11 d_max at f_c = 0, whose coarse skeleton needs
+  grains; 6 d_max with fines), sheared to 20 % at I = 3e-4, then the
+  micro-analysis per fines content, the fitted criteria and the report,
+  which sets every peak beside the reference study's
+  (pipeline/reference.yaml: I = 1e-4, larger cells at 0-10 %). About
+  5 minutes on 2 cores. What the cheaper rate and cells cost was measured
+  (README, "How close to the paper"): I = 3e-4 raises the 100 kPa peak by
+  about 0.02 and more at low pressure, and a 6 d_max cell scatters by
+  about 0.04 from seed to seed.
 vars:
-  fines: [0.0, 0.05, 0.10, 0.15, 0.20, 0.25, 0.30]
-  pressures: [10, 50, 100, 300, 1000]
-config: presets/demo.yaml
+  specimens:
+    - {f: 0.00, cell: 11}
+    - {f: 0.10, cell: 6}
+    - {f: 0.20, cell: 6}
+  pressures: [20, 200, 1000]
+config: presets/reference.yaml
 stages:
   pack:
     program: triax-pack
     sections: [specimen, pack, material, numerics]
-    foreach: {f: "${fines}"}
+    foreach: {specimen: "${specimens}"}
     set:
       specimen.fines_content: "${f}"
-      specimen.coarse_count: 50
-      # The frictionless pack is the slowest stage at high f_c (most fines
-      # rattle and keep the unbalanced ratio up): 1e-3 instead of 1e-4.
-      pack.unbalanced_ratio_limit: 1.0e-3
+      specimen.cell_over_d_max: "${cell}"
   consolidate:
     program: triax-consolidate
     sections: [consolidate, material, numerics]
-    foreach: {f: "${fines}"}
+    foreach: {specimen: "${specimens}"}
     inputs: [pack]
     set:
       consolidate.pressures_kpa: "${pressures}"
   shear:
     program: triax-shear
     sections: [shear, material, numerics]
-    foreach: {f: "${fines}", p: "${pressures}"}
+    foreach: {specimen: "${specimens}", p: "${pressures}"}
     inputs: [consolidate]
     set:
       shear.confining_pressure_kpa: "${p}"
-      # I = rate d / sqrt(p / rho) <= 1e-3, rho = 2530 kg/m^3, d the mean
-      # diameter of the fractions present: 0.216 mm at f_c = 0 (I = 9.8e-4
-      # at every pressure), 0.135 mm with fines (I = 6.1e-4). The number of
-      # steps per test does not depend on density scaling (about 7.8e5 at
-      # 10 kPa, 8e4 at 1000 kPa with fines).
-      shear.strain_rate_schedule_kpa: [10, 50, 100, 300, 1000]
-      shear.strain_rate_schedule_per_s: [9, 20, 28.5, 50, 91]
-      shear.max_inertial_number: 1.0e-3
-      shear.state_strains: [0.05, 0.2]
+      shear.inertial_number: 3.0e-4
   micro:
     program: triax-micro
     sections: [micro]
-    foreach: {f: "${fines}"}
+    foreach: {specimen: "${specimens}"}
     inputs: [consolidate, shear]
   fit:
     program: triax-fit
     sections: [fit]
     inputs: [shear]
     set:
+      # Three pressures per fines content leave Eq. 9 no degree of freedom.
       fit.undetermined: skip
   report:
     program: triax-report
