@@ -330,7 +330,8 @@ Figure subnetworks_at_peak(const StudyInputs& study, const Published& published,
       ratio.x.push_back(q.confining_pressure_kpa), ratio.y.push_back(q.value);
     if (q.quantity == "stress_ratio_cf_share_at_peak")
       share.x.push_back(q.confining_pressure_kpa), share.y.push_back(100 * q.value);
-    if (q.quantity.rfind("stress_ratio_cf_", 0) == 0) ratio.title = share.title = "paper, C-F, " + fines_label(q.fines_content);
+    if (q.quantity.rfind("stress_ratio_cf_", 0) == 0)
+      ratio.title = share.title = "paper, C-F, " + fines_label(q.fines_content);
   }
   if (!ratio.x.empty()) f.series.push_back(std::move(ratio));
   if (!share.x.empty()) f.series.push_back(std::move(share));
