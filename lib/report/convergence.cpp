@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -13,11 +14,17 @@
 #include "io/data_hash.hpp"
 #include "io/state_file.hpp"
 #include "report/study_figures.hpp"
+#include "report/subnetwork_shares.hpp"
 
 namespace triax::report {
 namespace {
 
 constexpr double kSameCell = 0.10;  // relative: cells closer than this are one size
+// A test's curves figure draws the networks' panel for at most this many
+// runs: three curves a run, and a legend that still reads.
+constexpr std::size_t kMostRunsWithNetworks = 4;
+// The F-F curve is drawn as points, about this many along the test.
+constexpr std::size_t kNetworkPoints = 60;
 
 std::string label(std::size_t k, const std::string& path) { return "--in[" + std::to_string(k) + "] " + path; }
 
@@ -39,7 +46,8 @@ ConvergenceRun read_run(const std::string& path, std::size_t k) {
   const double target = io::has_attribute(path, "/", "inertial_number_target")
                             ? attribute(path, "inertial_number_target") : 0.0;
   r.inertial_number = target > 0 ? target : attribute(path, "max_inertial_number");
-  r.particles = static_cast<long>(attribute(path, "coarse_count") + attribute(path, "fine_count"));
+  r.fine_particles = static_cast<long>(attribute(path, "fine_count"));
+  r.particles = static_cast<long>(attribute(path, "coarse_count")) + r.fine_particles;
   r.peak_stress_ratio = attribute(path, "peak_stress_ratio");
   r.peak_axial_strain = attribute(path, "peak_axial_strain");
   const NamedTable history{io::read_table(path, "/history"), path + ":/history"};
@@ -47,6 +55,13 @@ ConvergenceRun read_run(const std::string& path, std::size_t k) {
   r.final_axial_strain = last_of(history, "axial_strain");
   r.final_stress_ratio = last_of(history, "stress_ratio");
   r.final_volumetric_strain = last_of(history, "volumetric_strain");
+  r.axial_strain = history.column("axial_strain");
+  r.stress_ratio = history.column("stress_ratio");
+  if (history.has("stress_ratio_cc_von_mises")) {
+    r.stress_ratio_cc = history.column("stress_ratio_cc_von_mises");
+    r.stress_ratio_cf = history.column("stress_ratio_cf_von_mises");
+    r.stress_ratio_ff = history.column("stress_ratio_ff_von_mises");
+  }
   // The largest diameter, from any recorded state (radii do not change).
   const std::vector<std::string> states = io::list_groups(path, "/states");
   if (states.empty()) throw InputError(label(k, path) + ": a shear test without /states (the cell size needs one)");
@@ -82,7 +97,79 @@ std::string test_label(double fines_content, double pressure_kpa) {
 
 bool same_test(const ConvergenceGroup& a, const ConvergenceGroup& b) { return a.test == b.test; }
 
+std::vector<double> percent(std::vector<double> v) {
+  for (double& x : v) x *= 100;
+  return v;
+}
+
+Series curve(std::string title, Series::Style style, std::vector<double> x, std::vector<double> y, std::size_t panel,
+             std::string colour_key) {
+  Series s;
+  s.title = std::move(title);
+  s.style = style;
+  s.x = std::move(x);
+  s.y = std::move(y);
+  s.panel = panel;
+  s.colour_key = std::move(colour_key);
+  return s;
+}
+
+// Every `stride`-th point of a curve, and its last.
+Series thinned(Series s, std::size_t stride) {
+  if (stride <= 1 || s.x.empty()) return s;
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < s.x.size(); i += stride) x.push_back(s.x[i]), y.push_back(s.y[i]);
+  if ((s.x.size() - 1) % stride != 0) x.push_back(s.x.back()), y.push_back(s.y.back());
+  s.x = std::move(x);
+  s.y = std::move(y);
+  return s;
+}
+
+// Figs. 11 and 16 of the study: one test's runs (cells, seeds or rates)
+// curve by curve, the walls' stress ratio on top and, below, the C-C, C-F
+// and F-F networks' (the paper's form), one colour a run.
+Figure curves_figure(const std::vector<ConvergenceRun>& runs, const std::vector<std::size_t>& members) {
+  const ConvergenceRun& first = runs[members.front()];
+  std::vector<std::size_t> with_networks;
+  for (std::size_t k : members)
+    if (runs[k].has_networks() && runs[k].fine_particles > 0) with_networks.push_back(k);
+  const bool networks = !with_networks.empty() && with_networks.size() <= kMostRunsWithNetworks;
+  Figure f;
+  f.name = "curves_" + fines_stem(first.fines_content) + "_" + kpa_stem(first.confining_pressure);
+  f.title = "Stress-ratio curves, " + test_label(first.fines_content, first.confining_pressure / 1e3);
+  f.caption = "The study's Figs. 11 and 16: every run of this test (its cell, inertial number and e at the start "
+              "of the shear in the legend), the stress ratio q/p from the walls" +
+              std::string(networks ? " (top) and the C-C (lines), C-F (dashed) and F-F (points) contact networks' "
+                                     "q^k / p in the paper's form, Eqs. 6-8 (bottom)."
+                                   : ".");
+  const std::string strain_label = "axial strain ε_a (%)";
+  f.panels = {Panel{Axis{strain_label, false, {}, {}}, Axis{"stress ratio η = q/p", false, {}, {}}, {}}};
+  if (networks)
+    f.panels.push_back(Panel{Axis{strain_label, false, {}, {}}, Axis{"network q^k / p (von Mises)", false, {}, {}}, {}});
+  for (std::size_t k : members) {
+    const ConvergenceRun& r = runs[k];
+    const std::string key = "[" + std::to_string(r.input) + "]";
+    const std::string title = key + " " + number(r.cell_over_d_max, 3) + " d_max, I " + number(r.inertial_number, 2) +
+                              ", e " + number(r.initial_void_ratio, 3);
+    const std::vector<double> strain = percent(r.axial_strain);
+    f.series.push_back(curve(title, Series::Style::lines, strain, r.stress_ratio, 0, key));
+    if (!networks || std::find(with_networks.begin(), with_networks.end(), k) == with_networks.end()) continue;
+    f.series.push_back(curve(key + " C-C", Series::Style::lines, strain, r.stress_ratio_cc, 1, key));
+    f.series.push_back(curve(key + " C-F", Series::Style::dashed, strain, r.stress_ratio_cf, 1, key));
+    f.series.push_back(thinned(curve(key + " F-F", Series::Style::points, strain, r.stress_ratio_ff, 1, key),
+                               std::max<std::size_t>(1, strain.size() / kNetworkPoints)));
+  }
+  return f;
+}
+
 }  // namespace
+
+NetworksAtPeak networks_at_peak(const ConvergenceRun& run) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!run.has_networks()) return {nan, nan, nan};
+  const std::size_t row = nearest_row(run.axial_strain, run.peak_axial_strain);
+  return {run.stress_ratio_cc.at(row), run.stress_ratio_cf.at(row), run.stress_ratio_ff.at(row)};
+}
 
 std::vector<ConvergenceRun> read_convergence_runs(const std::vector<std::string>& paths,
                                                   std::vector<InputArtifact>& files) {
@@ -227,6 +314,26 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
   }
   plan.tables.push_back(each);
 
+  TextTable networks;
+  networks.title = "Contact networks at the peak";
+  networks.columns = {"input", "f_c", "σ_c (kPa)", "cell / d_max", "I", "peak η", "η^CC", "η^CF", "η^FF",
+                      "C-C share", "C-F share", "F-F share"};
+  for (std::size_t k : order) {
+    const ConvergenceRun& r = runs[k];
+    if (!r.has_networks() || r.fine_particles == 0) continue;
+    const NetworksAtPeak at = networks_at_peak(r);
+    const SubnetworkShares shares{at.cc, at.cf, at.ff};
+    networks.rows.push_back({"[" + std::to_string(r.input) + "]", number(100 * r.fines_content, 4) + "%",
+                             number(r.confining_pressure / 1e3), number(r.cell_over_d_max, 4),
+                             number(r.inertial_number, 2), number(r.peak_stress_ratio), number(at.cc), number(at.cf),
+                             number(at.ff), number(100 * shares.share("cc"), 3) + "%",
+                             number(100 * shares.share("cf"), 3) + "%", number(100 * shares.share("ff"), 3) + "%"});
+  }
+  networks.note = "The paper's form (Eqs. 6-8): η^k = q^k / p, q^k the von Mises deviator of the stress carried by "
+                  "the network's contacts and p the specimen's; a share is η^k over the three's sum. The study's "
+                  "Figs. 14-16 find C-C carrying the most and F-F the least. Tests without fines are left out.";
+  if (!networks.rows.empty()) plan.tables.push_back(networks);
+
   TextTable inputs;
   inputs.title = "Inputs";
   inputs.columns = {"k", "file", "program", "version", "hash"};
@@ -302,6 +409,20 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
     plan.not_drawn.push_back("convergence_size: no test was run on two cell sizes at one inertial number");
   else
     plan.figures.push_back(std::move(size));
+
+  // One curves figure per test run more than once, in the groups' order.
+  std::vector<std::vector<std::size_t>> tests;  // run indices, by test id
+  for (const ConvergenceGroup& g : groups) {
+    if (g.test >= tests.size()) tests.resize(g.test + 1);
+    tests[g.test].insert(tests[g.test].end(), g.runs.begin(), g.runs.end());
+  }
+  bool any_curves = false;
+  for (const std::vector<std::size_t>& members : tests)
+    if (members.size() > 1) {
+      plan.figures.push_back(curves_figure(runs, members));
+      any_curves = true;
+    }
+  if (!any_curves) plan.not_drawn.push_back("curves_*: no test was run more than once");
   return plan;
 }
 

@@ -3,8 +3,10 @@
 // at several inertial numbers or cell sizes (and seeds), read from their
 // triax-shear artifacts, grouped, and set side by side, so that a reader
 // sees where the peak stress ratio stops moving with the rate and how it
-// and its scatter change with the cell. pipeline/convergence-rate.yaml and
-// convergence-size.yaml end in it.
+// and its scatter change with the cell; and, as the study's Figs. 11 and
+// 16 show them, every such test's stress-ratio curves, the total and the
+// C-C, C-F and F-F contact networks'. pipeline/convergence-rate.yaml,
+// convergence-size.yaml, larger-cells.yaml and medium-dense.yaml end in it.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -29,6 +31,14 @@ struct ConvergenceRun {
   double initial_void_ratio = 0;  // at the start of the shear
   double peak_stress_ratio = 0, peak_axial_strain = 0;
   double final_axial_strain = 0, final_stress_ratio = 0, final_volumetric_strain = 0;
+  long fine_particles = 0;
+  // Along the test (/history): the walls' stress ratio and the ball-ball
+  // networks' in the paper's form (Eqs. 6-8: von Mises deviator over the
+  // specimen's p; subnetwork_shares.hpp). The network columns are empty
+  // for a test recorded without them.
+  std::vector<double> axial_strain, stress_ratio, stress_ratio_cc, stress_ratio_cf, stress_ratio_ff;
+
+  bool has_networks() const { return !stress_ratio_cc.empty(); }
 };
 
 // Every --in must be a triax-shear artifact (InputError naming the file if
@@ -62,9 +72,18 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
 
 struct ConvergencePlan {
   std::vector<TextTable> tables;
-  std::vector<Figure> figures;     // convergence_rate and/or convergence_size
+  // convergence_rate and/or convergence_size, then curves_<fc>_<p> for
+  // every test (fines content and pressure) run more than once
+  std::vector<Figure> figures;
   std::vector<std::string> not_drawn;
 };
+
+// The C-C, C-F and F-F networks' stress ratios (von Mises form) at the
+// history row nearest the peak; NaN for a test without those columns.
+struct NetworksAtPeak {
+  double cc, cf, ff;
+};
+NetworksAtPeak networks_at_peak(const ConvergenceRun& run);
 
 ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const std::vector<ConvergenceGroup>& groups,
                                  const std::vector<InputArtifact>& files);

@@ -69,13 +69,17 @@ void write_convergence_artifact(io::ArtifactWriter& writer, const std::vector<Co
                       "peak_minus_largest"},
                      rows, {"1", "kPa", "1", "1", "1", "1", "1", "1", "1", "1", "1", "1", "1", "1"});
   rows.clear();
-  for (const ConvergenceRun& r : runs)
+  for (const ConvergenceRun& r : runs) {
+    const NetworksAtPeak at = networks_at_peak(r);
     rows.push_back({r.fines_content, r.confining_pressure / 1e3, r.cell_over_d_max, r.inertial_number, r.strain_rate,
-                    double(r.particles), r.peak_stress_ratio, r.peak_axial_strain, double(r.input)});
+                    double(r.particles), r.peak_stress_ratio, r.peak_axial_strain, at.cc, at.cf, at.ff,
+                    double(r.input)});
+  }
   writer.write_table("/runs",
                      {"fines_content", "confining_pressure_kpa", "cell_over_d_max", "inertial_number", "strain_rate",
-                      "particles", "peak_stress_ratio", "peak_axial_strain", "input"},
-                     rows, {"1", "kPa", "1", "1", "1/s", "1", "1", "1", "1"});
+                      "particles", "peak_stress_ratio", "peak_axial_strain", "stress_ratio_cc_at_peak",
+                      "stress_ratio_cf_at_peak", "stress_ratio_ff_at_peak", "input"},
+                     rows, {"1", "kPa", "1", "1", "1/s", "1", "1", "1", "1", "1", "1", "1"});
   write_figure_list(writer, figures);
 }
 

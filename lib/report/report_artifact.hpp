@@ -29,7 +29,8 @@
 //   /runs       table, one row per test in --in order: fines_content,
 //               confining_pressure_kpa, cell_over_d_max, inertial_number,
 //               strain_rate, particles, peak_stress_ratio,
-//               peak_axial_strain, input
+//               peak_axial_strain, stress_ratio_{cc,cf,ff}_at_peak (the
+//               paper's von Mises form; NaN when not recorded), input
 //   /figures    as above
 #include <vector>
 

@@ -25,22 +25,6 @@ std::string kpa_label(double pascals) {
   return text;
 }
 
-std::string kpa_stem(double pascals) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%gkpa", pascals / kPa);
-  std::string s = text;
-  std::replace(s.begin(), s.end(), '.', 'p');
-  return s;
-}
-
-std::string fines_stem(double f) {
-  char text[32];
-  std::snprintf(text, sizeof text, "fc%g", std::round(f * 1000) / 10);
-  std::string s = text;
-  std::replace(s.begin(), s.end(), '.', 'p');
-  return s;
-}
-
 std::vector<double> scaled(std::vector<double> v, double factor) {
   for (double& x : v) x *= factor;
   return v;
@@ -403,6 +387,22 @@ Figure eq10_surface(const StudyInputs& study, const Eq10Result& eq10) {
 }
 
 }  // namespace
+
+std::string kpa_stem(double pascals) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%gkpa", pascals / kPa);
+  std::string s = text;
+  std::replace(s.begin(), s.end(), '.', 'p');
+  return s;
+}
+
+std::string fines_stem(double f) {
+  char text[32];
+  std::snprintf(text, sizeof text, "fc%g", std::round(f * 1000) / 10);
+  std::string s = text;
+  std::replace(s.begin(), s.end(), '.', 'p');
+  return s;
+}
 
 std::string fines_label(double fines_content) {
   char text[32];

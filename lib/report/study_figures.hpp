@@ -32,6 +32,10 @@ FigurePlan study_figures(const StudyInputs& study, const Published& published, c
 // "f_c = 5%", "f_c = 12.5%": the legend label of a fines content.
 std::string fines_label(double fines_content);
 
+// File-name pieces: "fc5", "fc12p5"; "200kpa", "0p5kpa".
+std::string fines_stem(double fines_content);
+std::string kpa_stem(double pascals);
+
 // The member of `available` nearest `wanted` on a log scale (both > 0);
 // ties go to the smaller. `available` must not be empty.
 double nearest_on_log_scale(const std::vector<double>& available, double wanted);

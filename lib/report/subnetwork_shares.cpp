@@ -6,13 +6,14 @@
 
 namespace triax::report {
 
-std::size_t peak_row(const ShearRun& s) {
-  const std::vector<double> strain = s.history.column("axial_strain");
+std::size_t nearest_row(const std::vector<double>& axial_strain, double strain) {
   std::size_t best = 0;
-  for (std::size_t i = 1; i < strain.size(); ++i)
-    if (std::abs(strain[i] - s.peak_axial_strain) < std::abs(strain[best] - s.peak_axial_strain)) best = i;
+  for (std::size_t i = 1; i < axial_strain.size(); ++i)
+    if (std::abs(axial_strain[i] - strain) < std::abs(axial_strain[best] - strain)) best = i;
   return best;
 }
+
+std::size_t peak_row(const ShearRun& s) { return nearest_row(s.history.column("axial_strain"), s.peak_axial_strain); }
 
 double SubnetworkShares::ratio(const std::string& network) const {
   if (network == "cc") return cc;

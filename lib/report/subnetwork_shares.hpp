@@ -9,10 +9,15 @@
 // the walls' network, do: Fig. 14 draws those.)
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "report/study_inputs.hpp"
 
 namespace triax::report {
+
+// The index of the value of `axial_strain` nearest `strain` (the first of
+// equals; 0 for an empty list).
+std::size_t nearest_row(const std::vector<double>& axial_strain, double strain);
 
 // The /history row nearest the test's peak axial strain.
 std::size_t peak_row(const ShearRun& s);

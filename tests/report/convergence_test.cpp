@@ -106,11 +106,76 @@ TEST(ConvergencePlan, DrawsRateAndSizeFiguresFromTheGroups) {
   EXPECT_EQ(plan.tables[1].rows.size(), runs.size());
 }
 
+// A run with curves: the walls' stress ratio 1 + strain, and networks whose
+// C-C part peaks where the walls' does; `fines` 0 leaves the networks out.
+ConvergenceRun with_curves(std::size_t input, double kpa, double cell, long fines) {
+  ConvergenceRun r = run(input, fines ? 0.20 : 0.0, kpa, 1e-4, cell, 0);
+  r.fine_particles = fines;
+  for (int i = 0; i <= 200; ++i) {
+    const double strain = 0.001 * i;  // to 20 %
+    const double bump = std::exp(-std::pow((strain - 0.04) / 0.02, 2));
+    r.axial_strain.push_back(strain);
+    r.stress_ratio.push_back(0.8 + 0.5 * bump);
+    r.stress_ratio_cc.push_back(0.6 + 0.4 * bump);
+    r.stress_ratio_cf.push_back(0.15 + 0.1 * bump);
+    r.stress_ratio_ff.push_back(0.01 + 0.002 * i);
+  }
+  r.peak_stress_ratio = 1.3;
+  r.peak_axial_strain = 0.0401;  // between rows 40 and 41: row 40 is nearer
+  return r;
+}
+
+TEST(ConvergencePlan, DrawsEachRepeatedTestsCurvesAndTheNetworksAtThePeak) {
+  // f_c = 20 % at 200 kPa on two cells (Fig. 11's check), f_c = 0 once.
+  const std::vector<ConvergenceRun> runs = {with_curves(0, 200, 6, 3000), with_curves(1, 200, 15, 47000),
+                                            with_curves(2, 200, 15, 0)};
+  const NetworksAtPeak at = networks_at_peak(runs[0]);
+  EXPECT_DOUBLE_EQ(at.cc, runs[0].stress_ratio_cc[40]);
+  EXPECT_DOUBLE_EQ(at.ff, 0.01 + 0.002 * 40);
+  ConvergenceRun bare = runs[0];
+  bare.stress_ratio_cc.clear();
+  EXPECT_TRUE(std::isnan(networks_at_peak(bare).cf));
+
+  const ConvergencePlan plan = convergence_plan(runs, group_convergence_runs(runs, 0.01), {});
+  EXPECT_EQ(figure(plan, "curves_fc0_200kpa"), nullptr);  // run once
+  const Figure* curves = figure(plan, "curves_fc20_200kpa");
+  ASSERT_NE(curves, nullptr);
+  ASSERT_EQ(curves->panels.size(), 2u);
+  // Per run: the total on top, then C-C, C-F and F-F below, in one colour.
+  ASSERT_EQ(curves->series.size(), 8u);
+  EXPECT_EQ(curves->series[0].panel, 0u);
+  EXPECT_EQ(curves->series[0].x.back(), 20.0);  // percent
+  EXPECT_EQ(curves->series[0].y, runs[0].stress_ratio);
+  for (std::size_t k = 1; k <= 3; ++k) {
+    EXPECT_EQ(curves->series[k].panel, 1u);
+    EXPECT_EQ(curves->series[k].colour_key, curves->series[0].colour_key);
+  }
+  EXPECT_EQ(curves->series[1].y, runs[0].stress_ratio_cc);
+  EXPECT_EQ(curves->series[2].style, Series::Style::dashed);
+  // F-F thinned to points, keeping the first and the last.
+  EXPECT_EQ(curves->series[3].style, Series::Style::points);
+  EXPECT_LT(curves->series[3].x.size(), 80u);
+  EXPECT_EQ(curves->series[3].x.front(), 0.0);
+  EXPECT_EQ(curves->series[3].y.back(), runs[0].stress_ratio_ff.back());
+  EXPECT_NE(curves->series[4].colour_key, curves->series[0].colour_key);
+
+  // The networks table: the runs with fines, shares of the three's sum.
+  const TextTable* table = nullptr;
+  for (const TextTable& t : plan.tables)
+    if (t.title == "Contact networks at the peak") table = &t;
+  ASSERT_NE(table, nullptr);
+  ASSERT_EQ(table->rows.size(), 2u);
+  const double sum = at.cc + at.cf + at.ff;
+  EXPECT_EQ(table->rows[0][6], number(at.cc));
+  EXPECT_EQ(table->rows[0][9], number(100 * at.cc / sum, 3) + "%");
+}
+
 TEST(ConvergencePlan, SaysWhatItCannotDraw) {
   const std::vector<ConvergenceRun> runs = {run(0, 0.0, 100, 1e-3, 8, 1.0)};
   const ConvergencePlan plan = convergence_plan(runs, group_convergence_runs(runs, 0.01), {});
   EXPECT_TRUE(plan.figures.empty());
-  EXPECT_EQ(plan.not_drawn.size(), 2u);
+  EXPECT_EQ(plan.not_drawn.size(), 3u);  // rate, size and curves
+  EXPECT_EQ(plan.tables.size(), 3u);     // no networks table: no fines
 }
 
 }  // namespace
