@@ -130,10 +130,12 @@ class Execution {
     const std::string dir = store_.make_run_dir(key.key);
     std::vector<std::string> input_outputs;
     for (const InputHash& input : key.inputs) input_outputs.push_back(store_.output_path(outputs_key(input)));
+    const bool resume = store_.take_checkpoint(key.key, dir);
     const Command command =
-        prepare_stage_run(run, programs_.of(run.program).path, input_outputs, dir, settings_.threads_per_run);
+        prepare_stage_run(run, programs_.of(run.program).path, input_outputs, dir, settings_.threads_per_run, resume);
     const std::string tag = next_tag();
-    settings_.progress(tag + " run " + run.id + " (" + run.program + "): " + why);
+    settings_.progress(tag + " run " + run.id + " (" + run.program + "): " + why +
+                       (resume ? "; resuming its checkpoint" : ""));
     const int handle = launcher_.start(command);
     running_[handle] = Running{run.id, key, dir, why, tag, Clock::now()};
     running_keys_.insert(key.key);
@@ -164,15 +166,19 @@ class Execution {
       return;
     }
     const std::string& how = end.how;
+    // A stopped or killed run's checkpoint is kept for the next attempt.
+    const bool kept = (stopping_ || may_resume_after(exit)) && store_.keep_checkpoint(r.run_dir, r.key.key);
     if (stopping_) {
       store_.discard_run(r.run_dir);
       phase_[r.id] = Phase::failed;
-      summary_.runs.push_back({r.id, Outcome::interrupted, r.key.key, how, "", seconds});
+      summary_.runs.push_back({r.id, Outcome::interrupted, r.key.key, kept ? how + ", checkpoint kept" : how, "",
+                               seconds});
       return;
     }
     const std::string log = store_.keep_failure(r.run_dir, r.key.key);
     phase_[r.id] = Phase::failed;
     std::string text = r.tag + " " + r.id + " FAILED (" + how + ") after " + seconds_text(seconds) + ", log: " + log;
+    if (kept) text += "; its checkpoint is kept: the next run resumes it";
     const std::string tail = log_tail(log, 10);
     if (!tail.empty()) text += "\n" + tail;
     settings_.progress(text);
@@ -244,7 +250,8 @@ int threads_per_run(int jobs) {
 }
 
 Command prepare_stage_run(const PlannedRun& run, const std::string& program_path,
-                          const std::vector<std::string>& input_outputs, const std::string& run_dir, int threads) {
+                          const std::vector<std::string>& input_outputs, const std::string& run_dir, int threads,
+                          bool resume) {
   io::write_text_atomically(run_dir + "/config.yaml", run.config_yaml);
   Command command{program_path, {"--config", "config.yaml"}, run_dir, run_dir + "/log.txt"};
   if (!run.inputs.empty()) {
@@ -254,7 +261,12 @@ Command prepare_stage_run(const PlannedRun& run, const std::string& program_path
   for (const std::string& word :
        {std::string("--out"), std::string("out.h5"), std::string("--threads"), std::to_string(std::max(1, threads))})
     command.arguments.push_back(word);
+  if (resume) command.arguments.push_back("--resume");
   return command;
+}
+
+bool may_resume_after(const ProcessExit& exit) {
+  return exit.exit_code == kStoppedExitCode || exit.exit_code > 128;
 }
 
 StageEnd stage_end(const ProcessExit& exit, const std::string& run_dir) {
@@ -279,7 +291,10 @@ std::string summary_text(const ExecutionSummary& summary) {
   for (const RunOutcome& run : summary.runs) {
     if (run.outcome == Outcome::failed) text += "\n  failed: " + run.id + " (" + run.why + "), log: " + run.log;
     if (run.outcome == Outcome::blocked) text += "\n  blocked: " + run.id + " (" + run.why + ")";
-    if (run.outcome == Outcome::interrupted) text += "\n  interrupted: " + run.id + " (not kept)";
+    if (run.outcome == Outcome::interrupted)
+      text += "\n  interrupted: " + run.id +
+              (run.why.find("checkpoint kept") != std::string::npos ? " (its checkpoint is kept: the next run resumes it)"
+                                                                    : " (not kept)");
   }
   return text;
 }

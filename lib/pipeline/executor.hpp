@@ -51,11 +51,21 @@ int threads_per_run(int jobs);
 
 // How a stage run is executed, by `triax run` and by `triax job` alike:
 // writes run.config_yaml to RUN_DIR/config.yaml and returns the command
-//   PROGRAM --config config.yaml [--in INPUT.h5 ...] --out out.h5 --threads T
+//   PROGRAM --config config.yaml [--in INPUT.h5 ...] --out out.h5 --threads T [--resume]
 // in RUN_DIR, its stdout and stderr to RUN_DIR/log.txt. input_outputs: the
-// store paths of the inputs' out.h5, in run.inputs order.
+// store paths of the inputs' out.h5, in run.inputs order. `resume`: the
+// store put a checkpoint of this key in RUN_DIR (Store::take_checkpoint).
 Command prepare_stage_run(const PlannedRun& run, const std::string& program_path,
-                          const std::vector<std::string>& input_outputs, const std::string& run_dir, int threads);
+                          const std::vector<std::string>& input_outputs, const std::string& run_dir, int threads,
+                          bool resume = false);
+
+// Whether a run that ended so (not made) may have left a checkpoint worth
+// resuming: the program stopped (exit 3: a stage writes its checkpoint on
+// SIGINT or SIGTERM) or was killed by a signal (its last periodic
+// checkpoint). Not a failure with another exit code, which a resumed
+// attempt would only repeat.
+bool may_resume_after(const ProcessExit& exit);
+inline constexpr int kStoppedExitCode = 3;  // the stages' "stopped, checkpoint written"
 
 // Whether the program of a run in run_dir that ended with `exit` made the
 // run: exit 0 with out.h5 written. Else `how` says how it ended ("exit 2",

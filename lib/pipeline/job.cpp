@@ -81,6 +81,7 @@ void remove_leftovers(const Store& store, const std::string& key, std::ostream& 
     const std::string name = entry.path().filename().string();
     if (name != key && (name.rfind(key + ".", 0) != 0 || name == key + ".lock")) continue;
     log << "removing " << entry.path().string() << ", left by an earlier attempt" << std::endl;
+    if (store.keep_checkpoint(entry.path().string(), key)) log << "  (keeping its checkpoint, to resume)" << std::endl;
     store.discard_run(entry.path().string());
   }
 }
@@ -138,26 +139,31 @@ class Job {
     std::vector<std::string> input_outputs;
     for (const InputHash& input : key.inputs) input_outputs.push_back(store_.output_path(by_id.at(input.id)->key.key));
     const std::string dir = store_.make_run_dir(key.key);
-    const Command command = prepare_stage_run(run, programs_.of(run.program).path, input_outputs, dir, job_threads());
-    log_ << tag << " run " << run_id_ << " (" << run.program << ", key " << key.key << ", --threads "
-         << command.arguments.back() << "): " << why << std::endl;
+    const bool resume = store_.take_checkpoint(key.key, dir);
+    const Command command =
+        prepare_stage_run(run, programs_.of(run.program).path, input_outputs, dir, job_threads(), resume);
+    log_ << tag << " run " << run_id_ << " (" << run.program << ", key " << key.key << ", --threads " << job_threads()
+         << "): " << why << (resume ? "; resuming its checkpoint" : "") << std::endl;
     const Clock::time_point started = Clock::now();
     launcher.start(command);
     std::optional<ProcessExit> exit = launcher.wait();
     if (!exit) {
-      log_ << tag << " stopped by a signal: stopping the program; nothing is kept" << std::endl;
+      log_ << tag << " stopped by a signal: stopping the program; only its checkpoint is kept" << std::endl;
       launcher.stop_all();
       while (launcher.running() > 0)
         if (!launcher.wait()) launcher.stop_all();
+      if (store_.keep_checkpoint(dir, key.key))
+        log_ << tag << " its checkpoint is kept: the next job of this run resumes it" << std::endl;
       store_.discard_run(dir);
       return 143;
     }
     const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
     const StageEnd end = stage_end(*exit, dir);
     if (!end.made) {
+      const bool kept = may_resume_after(*exit) && store_.keep_checkpoint(dir, key.key);
       const std::string failure = store_.keep_failure(dir, key.key);
       log_ << tag << " " << run_id_ << " FAILED (" << end.how << ") after " << seconds_text(seconds)
-           << ", log: " << failure << std::endl;
+           << ", log: " << failure << (kept ? "; its checkpoint is kept: the next job resumes it" : "") << std::endl;
       const std::string tail = log_tail(failure, 10);
       if (!tail.empty()) log_ << tail << std::endl;
       return 1;

@@ -15,6 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The stages' name for the checkpoint of --out out.h5 (io/stage_run.hpp,
+// checkpoint_path_for), as the runner runs them.
+constexpr const char* kCheckpoint = "out.checkpoint.h5";
+
 std::optional<std::string> read_file(const fs::path& path) {
   std::error_code error;
   if (!fs::is_regular_file(path, error)) return std::nullopt;
@@ -104,6 +108,7 @@ void Store::commit_run(const std::string& run_dir, const std::string& key, const
   io::write_text_atomically(run_dir + "/output.hash", output_hash + "\n");
   replace_directory(run_dir, entry_dir(key));
   remove_tree(root_ + "/failed/" + key);
+  remove_tree(root_ + "/resume/" + key);
 }
 
 std::string Store::keep_failure(const std::string& run_dir, const std::string& key) const {
@@ -117,7 +122,35 @@ void Store::discard_run(const std::string& run_dir) const { remove_tree(run_dir)
 void Store::remove_abandoned_runs() const {
   std::error_code error;
   if (!fs::is_directory(root_ + "/tmp", error)) return;
-  for (const fs::directory_entry& entry : fs::directory_iterator(root_ + "/tmp")) remove_tree(entry.path());
+  for (const fs::directory_entry& entry : fs::directory_iterator(root_ + "/tmp")) {
+    // tmp/KEY.PID: a run dir (make_run_dir); other entries hold no checkpoint.
+    const std::string name = entry.path().filename().string();
+    const std::size_t dot = name.rfind('.');
+    if (dot != std::string::npos && entry.is_directory(error)) keep_checkpoint(entry.path().string(), name.substr(0, dot));
+    remove_tree(entry.path());
+  }
+}
+
+bool Store::keep_checkpoint(const std::string& run_dir, const std::string& key) const {
+  const fs::path from = fs::path(run_dir) / kCheckpoint;
+  std::error_code error;
+  if (!fs::is_regular_file(from, error)) return false;
+  const fs::path dir = root_ + "/resume/" + key;
+  make_directories(dir);
+  move_path(from, dir / kCheckpoint);  // a rename: the old one is replaced whole
+  return true;
+}
+
+bool Store::take_checkpoint(const std::string& key, const std::string& run_dir) const {
+  if (!has_checkpoint(key)) return false;
+  move_path(fs::path(root_ + "/resume/" + key) / kCheckpoint, fs::path(run_dir) / kCheckpoint);
+  remove_tree(root_ + "/resume/" + key);
+  return true;
+}
+
+bool Store::has_checkpoint(const std::string& key) const {
+  std::error_code error;
+  return fs::is_regular_file(fs::path(root_ + "/resume/" + key) / kCheckpoint, error);
 }
 
 std::string Store::named_path(const std::string& plan_name, const std::string& run_id) const {

@@ -7,6 +7,9 @@
 //   STORE/tmp/KEY.PID/   a run in progress; renamed to runs/KEY only when the
 //                        program exited 0 with out.h5 in place
 //   STORE/failed/KEY/    the last failed attempt at KEY (its log.txt)
+//   STORE/resume/KEY/    out.checkpoint.h5 of a stopped or killed run of
+//                        KEY, which the next attempt at KEY resumes
+//                        (the program's --resume); gone once KEY is made
 //   STORE/by-name/PLAN/ID -> ../../runs/KEY   human-friendly names
 //   STORE/lock           held by the runner that writes (store_lock.hpp)
 // Nothing under runs/ is ever half-written: an entry appears by one rename.
@@ -43,9 +46,18 @@ class Store {
   // returns its log's path.
   std::string keep_failure(const std::string& run_dir, const std::string& key) const;
   void discard_run(const std::string& run_dir) const;
-  // Removes everything under tmp/: runs that a killed runner left. Call
-  // only with the store lock held.
+  // Removes everything under tmp/: runs that a killed runner left, keeping
+  // their checkpoints as keep_checkpoint does. Call only with the store
+  // lock held.
   void remove_abandoned_runs() const;
+
+  // Moves run_dir's checkpoint (the stage's OUT.checkpoint.h5 beside
+  // out.h5) to resume/KEY, replacing an older one; false if it has none.
+  bool keep_checkpoint(const std::string& run_dir, const std::string& key) const;
+  // Moves resume/KEY's checkpoint into run_dir (made by make_run_dir), for
+  // the program to continue from; false if there is none.
+  bool take_checkpoint(const std::string& key, const std::string& run_dir) const;
+  bool has_checkpoint(const std::string& key) const;
 
   // by-name/PLAN/ID -> ../../runs/KEY, replaced atomically if it points
   // elsewhere.

@@ -1,6 +1,6 @@
 // triax-fake-stage: a stand-in for a stage program in the runner's tests.
 // Takes what the runner gives every stage (--config FILE [--in A.h5 ...]
-// --out OUT.h5 --threads N [--quiet]) and writes, in milliseconds, an
+// --out OUT.h5 --threads N [--quiet] [--resume]) and writes, in milliseconds, an
 // artifact that is a deterministic function of its configuration and its
 // inputs' bytes:
 //   /@value         fake.value + the sum of the inputs' /@value
@@ -9,11 +9,17 @@
 // and, beside it, OUT.run.yaml (not deterministic: its pid). Keys:
 //   fake.value (1), fake.comment (changes the key, not the output),
 //   fake.sleep_seconds (0), fake.fail (false: true exits 2 after a few log
-//   lines), fake.omit_series (false: true writes no /series).
+//   lines), fake.omit_series (false: true writes no /series), and, as a
+//   stepping stage does, fake.steps (0) of fake.step_seconds (0.01) each,
+//   OUT.checkpoint.h5 ("step K", text) rewritten after every step: SIGINT
+//   or SIGTERM stops it after the step (exit 3), --resume continues from
+//   the checkpoint ("resumed at step K" on stderr), and the finished run
+//   removes it. The steps do not change the artifact.
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -26,6 +32,7 @@
 #include "io/program.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
+#include "io/stop_signal.hpp"
 #include "io/text_file.hpp"
 
 namespace {
@@ -36,6 +43,7 @@ struct Options {
   std::string out;
   int threads = 0;
   bool quiet = false;
+  bool resume = false;
 };
 
 Options parse(int argc, char** argv) {
@@ -56,6 +64,8 @@ Options parse(int argc, char** argv) {
       o.threads = std::stoi(value());
     } else if (word == "--quiet") {
       o.quiet = true;
+    } else if (word == "--resume") {
+      o.resume = true;
     } else {
       throw triax::InputError("unknown option " + word);
     }
@@ -73,9 +83,28 @@ int run(const Options& o) {
   const double sleep_seconds = config.get_double("fake.sleep_seconds", 0.0, io::Range{0.0, 60.0});
   const bool fail = config.get_bool("fake.fail", false);
   const bool omit_series = config.get_bool("fake.omit_series", false);
+  const long steps = static_cast<long>(config.get_double("fake.steps", 0.0, io::Range{0.0, 1e6}));
+  const double step_seconds = config.get_double("fake.step_seconds", 0.01, io::Range{0.0, 10.0});
   config.require_all_used();
   if (!o.quiet) std::cerr << "triax-fake-stage: value " << value << ", " << o.inputs.size() << " input(s)\n";
   if (sleep_seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep_seconds));
+  const std::string checkpoint = io::checkpoint_path_for(o.out);
+  long step = 0;
+  if (o.resume) {
+    std::ifstream in(checkpoint);
+    std::string word;
+    if (!(in >> word >> step) || word != "step") throw triax::InputError(checkpoint + ": no checkpoint to resume");
+    std::cerr << "triax-fake-stage: resumed at step " << step << std::endl;
+  }
+  io::install_stop_handlers();
+  while (step < steps) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(step_seconds));
+    io::write_text_atomically(checkpoint, "step " + std::to_string(++step) + "\n");
+    if (io::stop_requested()) {
+      std::cerr << "triax-fake-stage: stopped at step " << step << std::endl;
+      return 3;
+    }
+  }
   if (fail) {
     for (int line = 1; line <= 12; ++line) std::cerr << "triax-fake-stage: progress line " << line << "\n";
     throw triax::InputError("fake.fail is true: failing on purpose");
@@ -96,6 +125,7 @@ int run(const Options& o) {
     writer.set_attribute("/series", "scale", total);
   }
   writer.commit();
+  io::remove_checkpoint(checkpoint);
   io::write_text_atomically(io::run_record_path_for(o.out),
                             "pid: " + std::to_string(::getpid()) + "\nthreads: " + std::to_string(o.threads) + "\n");
   return 0;

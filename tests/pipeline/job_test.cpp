@@ -248,6 +248,27 @@ TEST_F(JobTest, SigtermStopsTheProgramAndLeavesNothing) {
   EXPECT_FALSE(fs::exists(lock_path()));
 }
 
+// A job stopped by SLURM's time limit (SIGTERM) keeps its program's
+// checkpoint, so that a resubmitted job continues: runs longer than a
+// partition's limit go through in pieces.
+TEST_F(JobTest, ASigtermedJobKeepsItsCheckpointAndTheNextJobResumesIt) {
+  set_config("other", fake_config(6, "  steps: 300\n  step_seconds: 0.01\n"));
+  const pid_t pid = start_job("other");
+  ASSERT_TRUE(eventually([&] {
+    for (const std::string& name : dir_entries("tmp"))
+      if (read_text(store_root() + "/tmp/" + name + "/out.checkpoint.h5").rfind("step 2", 0) == 0) return true;
+    return false;
+  }));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(exit_code(pid), 143);
+  EXPECT_EQ(dir_entries("runs"), Ids{});
+  ASSERT_EQ(dir_entries("resume").size(), 1u);
+  EXPECT_EQ(exit_code(start_job("other")), 0);
+  ASSERT_EQ(dir_entries("runs").size(), 1u);
+  EXPECT_TRUE(contains(read_text(store_root() + "/runs/" + dir_entries("runs")[0] + "/log.txt"), "resumed at step"));
+  EXPECT_EQ(dir_entries("resume"), Ids{});
+}
+
 #ifdef TRIAX_RUNNER
 // The subcommand the SLURM jobs run, on a pipeline file.
 TEST_F(JobTest, TheTriaxJobCommandRunsOneRunAndReportsByItsExitStatus) {
