@@ -34,9 +34,8 @@ std::string number_text(double value) {
 }
 
 double required_scalar(const ProtocolCheckpoint& c, const std::string& name) {
-  const auto it = c.scalars.find(name);
-  if (it == c.scalars.end()) refuse_checkpoint("scalar " + name + " is missing");
-  return it->second;
+  if (c.scalars.count(name) == 0) refuse_checkpoint("scalar " + name + " is missing");
+  return c.scalar(name);
 }
 
 // A counter stored as a double: a whole number in [0, 2^53].

@@ -21,26 +21,19 @@ dem::SystemState with_friction(dem::SystemState state, double friction) {
   return state;
 }
 
-double scalar(const ProtocolCheckpoint& c, const std::string& name) {
-  const auto it = c.scalars.find(name);
-  if (it == c.scalars.end())
-    throw std::invalid_argument("pack checkpoint: scalar '" + name + "' is missing");
-  return it->second;
-}
-
 std::uint64_t checkpoint_steps(const ProtocolCheckpoint& c, const PackSettings& settings) {
   if (c.protocol != kProtocolName)
     throw std::invalid_argument("pack checkpoint: made by protocol '" + c.protocol + "', not 'pack'");
   // The settings decide every step; a checkpoint of other settings would
   // silently give another result.
-  if (scalar(c, "target_stress") != settings.pressure ||
-      scalar(c, "check_interval") != static_cast<double>(settings.check_interval) ||
-      scalar(c, "precompression_factor") != settings.precompression_factor ||
-      scalar(c, "settle_window") != static_cast<double>(settings.settle_window) ||
-      scalar(c, "settle_void_ratio_change") != settings.settle_void_ratio_change)
+  if (c.scalar("target_stress") != settings.pressure ||
+      c.scalar("check_interval") != static_cast<double>(settings.check_interval) ||
+      c.scalar("precompression_factor") != settings.precompression_factor ||
+      c.scalar("settle_window") != static_cast<double>(settings.settle_window) ||
+      c.scalar("settle_void_ratio_change") != settings.settle_void_ratio_change)
     throw std::invalid_argument(
         "pack checkpoint: made with another pressure, precompression, check interval or settled-void-ratio rule");
-  const double steps = scalar(c, "steps");
+  const double steps = c.scalar("steps");
   if (!(steps >= 0) || steps != std::floor(steps) || steps > 9007199254740992.0)
     throw std::invalid_argument("pack checkpoint: steps is not a non-negative integer");
   return static_cast<std::uint64_t>(steps);
@@ -160,8 +153,8 @@ PackProtocol::PackProtocol(const dem::SystemState& initial, const PackSettings& 
 PackProtocol::PackProtocol(const ProtocolCheckpoint& checkpoint, const PackSettings& settings)
     : settings_(settings),
       system_(std::make_unique<dem::System>(validated(checkpoint, settings).system)),
-      stage_(static_cast<int>(scalar(checkpoint, "stage"))),
-      precompression_steps_(static_cast<std::uint64_t>(scalar(checkpoint, "precompression_steps"))),
+      stage_(static_cast<int>(checkpoint.scalar("stage"))),
+      precompression_steps_(static_cast<std::uint64_t>(checkpoint.scalar("precompression_steps"))),
       precompression_history_(stage_ == 1 ? stage_history(checkpoint, 0) : std::vector<CompressionProgress>{}),
       compression_(stage_ == 0 ? precompression_settings(settings) : compression_settings(settings),
                    checkpoint_steps(checkpoint, settings), stage_history(checkpoint, stage_)) {

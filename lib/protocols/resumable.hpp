@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/input_error.hpp"
 #include "dem/system.hpp"
 
 namespace triax::protocols {
@@ -24,6 +25,14 @@ struct ProtocolCheckpoint {
   std::map<std::string, double> scalars;        // counters and targets (integers below 2^53 are exact)
   std::map<std::string, Table> tables;          // rows recorded so far
   std::map<std::string, dem::SystemState> states;  // states recorded so far
+
+  // The named scalar. InputError ("pack checkpoint: scalar steps is
+  // missing") without it: the file is not a checkpoint of this protocol.
+  double scalar(const std::string& name) const {
+    const auto it = scalars.find(name);
+    if (it == scalars.end()) throw InputError(protocol + " checkpoint: scalar " + name + " is missing");
+    return it->second;
+  }
 };
 
 class ResumableProtocol {

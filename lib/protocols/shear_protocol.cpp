@@ -94,12 +94,6 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("shear settings: " + what);
 }
 
-double scalar(const ProtocolCheckpoint& c, const std::string& name) {
-  const auto it = c.scalars.find(name);
-  if (it == c.scalars.end()) throw std::invalid_argument("shear checkpoint: scalar " + name + " is missing");
-  return it->second;
-}
-
 double min_radius(const dem::ParticleSet& ps) {
   return ps.radius.empty() ? 0.0 : *std::min_element(ps.radius.begin(), ps.radius.end());
 }
@@ -180,20 +174,20 @@ ShearProtocol::ShearProtocol(const ProtocolCheckpoint& c, const ShearSettings& s
   validate(settings_);
   check_checkpoint_compatible(c);
   system_ = std::make_unique<dem::System>(c.system);
-  initial_height_ = scalar(c, "initial_height");
-  initial_volume_ = scalar(c, "initial_volume");
-  initial_time_ = scalar(c, "initial_time");
-  wall_speed_ = scalar(c, "axial_wall_speed");
-  steps_ = static_cast<std::uint64_t>(scalar(c, "steps"));
-  peak_stress_ratio_ = scalar(c, "peak_stress_ratio");
-  peak_axial_strain_ = scalar(c, "peak_axial_strain");
+  initial_height_ = c.scalar("initial_height");
+  initial_volume_ = c.scalar("initial_volume");
+  initial_time_ = c.scalar("initial_time");
+  wall_speed_ = c.scalar("axial_wall_speed");
+  steps_ = static_cast<std::uint64_t>(c.scalar("steps"));
+  peak_stress_ratio_ = c.scalar("peak_stress_ratio");
+  peak_axial_strain_ = c.scalar("peak_axial_strain");
   history_ = c.tables.at("history");
   states_ = c.states;
-  for (const auto& entry : states_) state_strain_[entry.first] = scalar(c, kStrainOf + entry.first);
+  for (const auto& entry : states_) state_strain_[entry.first] = c.scalar(kStrainOf + entry.first);
   derive_inertial_scales();
   derive_schedule();
-  if (static_cast<double>(total_steps_) != scalar(c, "total_steps") ||
-      static_cast<double>(record_steps_) != scalar(c, "record_steps"))
+  if (static_cast<double>(total_steps_) != c.scalar("total_steps") ||
+      static_cast<double>(record_steps_) != c.scalar("record_steps"))
     throw std::invalid_argument("shear checkpoint: made with another schedule (settings or timestep differ)");
   for (const auto& row : history_.rows) max_inertial_number_ = std::max(max_inertial_number_, row[c_inertial_number]);
 }

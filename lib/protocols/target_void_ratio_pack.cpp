@@ -15,13 +15,6 @@ PackSettings with_friction(PackSettings settings, double friction) {
   return settings;
 }
 
-double scalar(const ProtocolCheckpoint& c, const std::string& name) {
-  const auto it = c.scalars.find(name);
-  if (it == c.scalars.end())
-    throw std::invalid_argument("pack checkpoint: scalar '" + name + "' of the void ratio search is missing");
-  return it->second;
-}
-
 std::string trial_key(std::size_t k, const char* what) { return "search_trial_" + std::to_string(k) + "_" + what; }
 
 }  // namespace
@@ -35,21 +28,21 @@ TargetVoidRatioPack::TargetVoidRatioPack(const dem::SystemState& initial, const 
 TargetVoidRatioPack::TargetVoidRatioPack(const dem::SystemState& initial, const ProtocolCheckpoint& c,
                                          const PackSettings& settings, const TargetVoidRatio& target)
     : initial_(initial), settings_(settings), target_(target) {
-  if (scalar(c, "search_target") != target.void_ratio || scalar(c, "search_tolerance") != target.tolerance ||
-      scalar(c, "search_max_friction") != target.max_friction)
+  if (c.scalar("search_target") != target.void_ratio || c.scalar("search_tolerance") != target.tolerance ||
+      c.scalar("search_max_friction") != target.max_friction)
     throw std::invalid_argument("pack checkpoint: made with another pack.target_void_ratio search");
-  const auto count = static_cast<std::size_t>(scalar(c, "search_trials"));
+  const auto count = static_cast<std::size_t>(c.scalar("search_trials"));
   for (std::size_t k = 0; k < count; ++k)
-    trials_.push_back({scalar(c, trial_key(k, "friction")), scalar(c, trial_key(k, "void_ratio")),
-                       static_cast<std::uint64_t>(scalar(c, trial_key(k, "steps"))),
-                       scalar(c, trial_key(k, "converged")) != 0});
-  low_friction_ = scalar(c, "search_low_friction");
-  low_void_ratio_ = scalar(c, "search_low_void_ratio");
-  high_friction_ = scalar(c, "search_high_friction");
-  high_void_ratio_ = scalar(c, "search_high_void_ratio");
-  low_halvings_ = static_cast<int>(scalar(c, "search_low_halvings"));
-  high_halvings_ = static_cast<int>(scalar(c, "search_high_halvings"));
-  trial_ = std::make_unique<PackProtocol>(c, with_friction(settings_, scalar(c, "search_friction")));
+    trials_.push_back({c.scalar(trial_key(k, "friction")), c.scalar(trial_key(k, "void_ratio")),
+                       static_cast<std::uint64_t>(c.scalar(trial_key(k, "steps"))),
+                       c.scalar(trial_key(k, "converged")) != 0});
+  low_friction_ = c.scalar("search_low_friction");
+  low_void_ratio_ = c.scalar("search_low_void_ratio");
+  high_friction_ = c.scalar("search_high_friction");
+  high_void_ratio_ = c.scalar("search_high_void_ratio");
+  low_halvings_ = static_cast<int>(c.scalar("search_low_halvings"));
+  high_halvings_ = static_cast<int>(c.scalar("search_high_halvings"));
+  trial_ = std::make_unique<PackProtocol>(c, with_friction(settings_, c.scalar("search_friction")));
 }
 
 void TargetVoidRatioPack::start_trial(double friction) {

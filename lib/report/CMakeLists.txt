@@ -13,24 +13,25 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 file(READ ${TRIAX_DATA_DIR}/table3_specimens.csv TRIAX_TABLE3_CSV)
 file(READ ${TRIAX_DATA_DIR}/eq10_published_fit.yaml TRIAX_EQ10_YAML)
 file(READ ${TRIAX_DATA_DIR}/published_quotes.csv TRIAX_QUOTES_CSV)
+# A committed result compiled in: VARIABLE gets the file's text, or HEADER
+# alone while the file is not there yet; CMake reconfigures when it changes.
+function(triax_read_golden VARIABLE FILE HEADER)
+  if(EXISTS ${FILE})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FILE})
+    file(READ ${FILE} text)
+  else()
+    set(text "${HEADER}")
+  endif()
+  set(${VARIABLE} "${text}" PARENT_SCOPE)
+endfunction()
 # Table 3 packed by triax at its counts (pipeline/table3.sh), shown beside
-# the paper's e0; a header alone while no row has been packed.
-set(TRIAX_TABLE3_MEASURED ${CMAKE_SOURCE_DIR}/golden/table3.csv)
-if(EXISTS ${TRIAX_TABLE3_MEASURED})
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIAX_TABLE3_MEASURED})
-  file(READ ${TRIAX_TABLE3_MEASURED} TRIAX_TABLE3_MEASURED_CSV)
-else()
-  set(TRIAX_TABLE3_MEASURED_CSV "fines_content,coarse_count,fine_count,cell_over_d_max,void_ratio,void_ratio_paper,steps,seed,size_spread\n")
-endif()
+# the paper's e0.
+triax_read_golden(TRIAX_TABLE3_MEASURED_CSV ${CMAKE_SOURCE_DIR}/golden/table3.csv
+  "fines_content,coarse_count,fine_count,cell_over_d_max,void_ratio,void_ratio_paper,steps,seed,size_spread\n")
 # The reference study's peaks (its report's peaks.csv, committed with it):
-# a study report sets its own beside them; a header alone until blessed.
-set(TRIAX_REFERENCE_PEAKS ${CMAKE_SOURCE_DIR}/golden/reference/peaks.csv)
-if(EXISTS ${TRIAX_REFERENCE_PEAKS})
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIAX_REFERENCE_PEAKS})
-  file(READ ${TRIAX_REFERENCE_PEAKS} TRIAX_REFERENCE_PEAKS_CSV)
-else()
-  set(TRIAX_REFERENCE_PEAKS_CSV "fines_content,confining_pressure_kpa,peak_stress_ratio,peak_axial_strain\n")
-endif()
+# a study report sets its own beside them.
+triax_read_golden(TRIAX_REFERENCE_PEAKS_CSV ${CMAKE_SOURCE_DIR}/golden/reference/peaks.csv
+  "fines_content,confining_pressure_kpa,peak_stress_ratio,peak_axial_strain\n")
 configure_file(published_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/published_data.cpp @ONLY)
 
 add_library(triax_report STATIC

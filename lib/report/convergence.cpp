@@ -102,18 +102,6 @@ std::vector<double> percent(std::vector<double> v) {
   return v;
 }
 
-Series curve(std::string title, Series::Style style, std::vector<double> x, std::vector<double> y, std::size_t panel,
-             std::string colour_key) {
-  Series s;
-  s.title = std::move(title);
-  s.style = style;
-  s.x = std::move(x);
-  s.y = std::move(y);
-  s.panel = panel;
-  s.colour_key = std::move(colour_key);
-  return s;
-}
-
 // Every `stride`-th point of a curve, and its last.
 Series thinned(Series s, std::size_t stride) {
   if (stride <= 1 || s.x.empty()) return s;
@@ -152,11 +140,11 @@ Figure curves_figure(const std::vector<ConvergenceRun>& runs, const std::vector<
     const std::string title = key + " " + number(r.cell_over_d_max, 3) + " d_max, I " + number(r.inertial_number, 2) +
                               ", e " + number(r.initial_void_ratio, 3);
     const std::vector<double> strain = percent(r.axial_strain);
-    f.series.push_back(curve(title, Series::Style::lines, strain, r.stress_ratio, 0, key));
+    f.series.push_back(make_series(title, Series::Style::lines, strain, r.stress_ratio, 0, key));
     if (!networks || std::find(with_networks.begin(), with_networks.end(), k) == with_networks.end()) continue;
-    f.series.push_back(curve(key + " C-C", Series::Style::lines, strain, r.stress_ratio_cc, 1, key));
-    f.series.push_back(curve(key + " C-F", Series::Style::dashed, strain, r.stress_ratio_cf, 1, key));
-    f.series.push_back(thinned(curve(key + " F-F", Series::Style::points, strain, r.stress_ratio_ff, 1, key),
+    f.series.push_back(make_series(key + " C-C", Series::Style::lines, strain, r.stress_ratio_cc, 1, key));
+    f.series.push_back(make_series(key + " C-F", Series::Style::dashed, strain, r.stress_ratio_cf, 1, key));
+    f.series.push_back(thinned(make_series(key + " F-F", Series::Style::points, strain, r.stress_ratio_ff, 1, key),
                                std::max<std::size_t>(1, strain.size() / kNetworkPoints)));
   }
   return f;

@@ -34,6 +34,10 @@ struct Series {
   std::string colour_key;
 };
 
+// A Series in one call: the figure builders' shorthand.
+Series make_series(std::string title, Series::Style style, std::vector<double> x, std::vector<double> y,
+                   std::size_t panel = 0, std::string colour_key = "");
+
 struct Panel {
   Axis x, y;
   Axis z;  // 3D figures only

@@ -30,17 +30,6 @@ std::vector<double> scaled(std::vector<double> v, double factor) {
   return v;
 }
 
-Series series(std::string title, Series::Style style, std::vector<double> x, std::vector<double> y,
-              std::size_t panel = 0) {
-  Series s;
-  s.title = std::move(title);
-  s.style = style;
-  s.x = std::move(x);
-  s.y = std::move(y);
-  s.panel = panel;
-  return s;
-}
-
 Figure figure(std::string name, std::string title, std::string caption, std::vector<Panel> panels) {
   Figure f;
   f.name = std::move(name);
@@ -64,7 +53,7 @@ Figure consolidation_figure(const StudyInputs& study, std::string name, std::str
   Figure f = figure(std::move(name), std::move(title), std::move(caption), {panel(kPressureLabel, y_label, true)});
   for (const ConsolidationRun& c : study.consolidations) {
     if (skip_no_fines && c.fine == 0) continue;
-    f.series.push_back(series(fines_label(c.fines_content), Series::Style::linespoints,
+    f.series.push_back(make_series(fines_label(c.fines_content), Series::Style::linespoints,
                               scaled(c.path.column("pressure"), 1 / kPa), c.path.column(column)));
   }
   return f;
@@ -83,7 +72,7 @@ Figure void_ratio_vs_fines(const StudyInputs& study) {
   if (highest > lowest) pressures.push_back(highest);
   for (const double p : pressures)
     for (const auto& [column, symbol] : {std::pair{"void_ratio", "e"}, std::pair{"skeleton_void_ratio", "e*"}}) {
-      Series s = series(std::string(symbol) + ", " + kpa_label(p),
+      Series s = make_series(std::string(symbol) + ", " + kpa_label(p),
                         std::string(symbol) == "e" ? Series::Style::linespoints : Series::Style::dashed, {}, {});
       for (const ConsolidationRun& c : study.consolidations) {
         const std::vector<double> at = c.path.column("pressure"), values = c.path.column(column);
@@ -122,7 +111,7 @@ Figure coordination_figure(const StudyInputs& study, double pressure_kpa) {
       const std::vector<double> all = histogram.column("all");
       double total = 0;
       for (double n : all) total += n;
-      f.series.push_back(series(fines_label(fines[i]) + ", " + kpa_label(p), Series::Style::linespoints,
+      f.series.push_back(make_series(fines_label(fines[i]) + ", " + kpa_label(p), Series::Style::linespoints,
                                 histogram.column("coordination"), scaled(all, total > 0 ? 1 / total : nan)));
       break;
     }
@@ -185,12 +174,12 @@ Figure wall_and_contact_stress(const ShearRun& s) {
                     "from the contact force tensor (dashed); they coincide when the test is quasi-static.",
                     {panel(kAxialStrainLabel, "deviator q (kPa)"), panel(kAxialStrainLabel, "mean stress p (kPa)")});
   const std::vector<double> strain = scaled(s.history.column("axial_strain"), 100);
-  f.series.push_back(series("q, walls", Series::Style::lines, strain, scaled(s.history.column("q"), 1 / kPa), 0));
+  f.series.push_back(make_series("q, walls", Series::Style::lines, strain, scaled(s.history.column("q"), 1 / kPa), 0));
   f.series.push_back(
-      series("q, contacts", Series::Style::dashed, strain, scaled(s.history.column("q_contacts"), 1 / kPa), 0));
-  f.series.push_back(series("p, walls", Series::Style::lines, strain, scaled(s.history.column("p"), 1 / kPa), 1));
+      make_series("q, contacts", Series::Style::dashed, strain, scaled(s.history.column("q_contacts"), 1 / kPa), 0));
+  f.series.push_back(make_series("p, walls", Series::Style::lines, strain, scaled(s.history.column("p"), 1 / kPa), 1));
   f.series.push_back(
-      series("p, contacts", Series::Style::dashed, strain, scaled(s.history.column("p_contacts"), 1 / kPa), 1));
+      make_series("p, contacts", Series::Style::dashed, strain, scaled(s.history.column("p_contacts"), 1 / kPa), 1));
   return f;
 }
 
@@ -204,9 +193,9 @@ Figure stress_ratio_curves(const StudyInputs& study, double pressure) {
   for (const ShearRun& s : study.shears) {
     if (s.confining_pressure != pressure) continue;
     const std::vector<double> strain = scaled(s.history.column("axial_strain"), 100);
-    f.series.push_back(series(fines_label(s.fines_content), Series::Style::lines, strain,
+    f.series.push_back(make_series(fines_label(s.fines_content), Series::Style::lines, strain,
                               s.history.column("stress_ratio"), 0));
-    f.series.push_back(series(fines_label(s.fines_content), Series::Style::lines, strain,
+    f.series.push_back(make_series(fines_label(s.fines_content), Series::Style::lines, strain,
                               scaled(s.history.column("volumetric_strain"), 100), 1));
   }
   return f;
@@ -230,7 +219,7 @@ Figure peak_figure(const StudyInputs& study) {
                     {panel(kPressureLabel, "peak stress ratio η_p", true)});
   const std::vector<double> pressures = sheared_pressures(study);
   for (double fines : sheared_fines(study)) {
-    Series s = series(fines_label(fines), Series::Style::points, {}, {});
+    Series s = make_series(fines_label(fines), Series::Style::points, {}, {});
     for (const ShearRun& r : study.shears)
       if (r.fines_content == fines) {
         s.x.push_back(r.confining_pressure / kPa);
@@ -241,7 +230,7 @@ Figure peak_figure(const StudyInputs& study) {
   if (study.fit && !pressures.empty()) {
     const double lo = pressures.front() / kPa, hi = pressures.back() / kPa;
     for (const Eq9Group& g : study.fit->eq9) {
-      Series s = series("Eq. 9 fit, " + fines_label(g.fines_content), Series::Style::lines, {}, {});
+      Series s = make_series("Eq. 9 fit, " + fines_label(g.fines_content), Series::Style::lines, {}, {});
       s.colour_key = nearest_label(study, g.fines_content);  // the colour of its points
       const double q[3] = {g.A1.value, g.p1_kpa.value, g.eta0.value};
       for (int i = 0; i <= 60; ++i) {
@@ -269,10 +258,10 @@ Figure subnetwork_curves(const StudyInputs& study, const ShearRun& s) {
        {std::pair{"stress_ratio_contacts", "all contacts"}, std::pair{"stress_ratio_cc", "C-C"},
         std::pair{"stress_ratio_cf", "C-F"}, std::pair{"stress_ratio_ff", "F-F"},
         std::pair{"stress_ratio_walls", "ball-wall"}})
-    f.series.push_back(series(title, Series::Style::lines, strain, s.history.column(column)));
+    f.series.push_back(make_series(title, Series::Style::lines, strain, s.history.column(column)));
   for (const ShearRun& r : study.shears)
     if (r.fines_content == 0 && r.confining_pressure == s.confining_pressure)
-      f.series.push_back(series("all contacts, f_c = 0%", Series::Style::dashed,
+      f.series.push_back(make_series("all contacts, f_c = 0%", Series::Style::dashed,
                                 scaled(r.history.column("axial_strain"), 100),
                                 r.history.column("stress_ratio_contacts")));
   return f;
@@ -296,7 +285,7 @@ Figure subnetworks_at_peak(const StudyInputs& study, const Published& published,
   for (double fines : fines_list)
     for (std::size_t panel_index : {std::size_t{0}, std::size_t{1}})
       for (const auto& [name, title] : kNetworks) {
-        Series s = series(std::string(title) + ", " + fines_label(fines), Series::Style::linespoints, {}, {},
+        Series s = make_series(std::string(title) + ", " + fines_label(fines), Series::Style::linespoints, {}, {},
                           panel_index);
         for (const ShearRun& r : study.shears)
           if (r.fines_content == fines && r.history.rows() > 0) {
@@ -307,8 +296,8 @@ Figure subnetworks_at_peak(const StudyInputs& study, const Published& published,
         f.series.push_back(std::move(s));
       }
   // The quotes are of one fines content (Sec. 3.2: 20 %).
-  Series ratio = series("", Series::Style::points, {}, {}, 0);
-  Series share = series("", Series::Style::points, {}, {}, 1);
+  Series ratio = make_series("", Series::Style::points, {}, {}, 0);
+  Series share = make_series("", Series::Style::points, {}, {}, 1);
   for (const Quote& q : published.quotes) {
     if (q.quantity == "stress_ratio_cf_at_peak")
       ratio.x.push_back(q.confining_pressure_kpa), ratio.y.push_back(q.value);
@@ -330,8 +319,8 @@ Figure fit_parameters(const FitRun& fit, const Published& published) {
                     "straight lines of Eq. 10 (p1 = a_f f_c + b_f, η0 = c_f f_c + η_f): published and, when "
                     "fitted, this run's.",
                     {panel("fines content f_c (%)", "p1 (kPa)"), panel("fines content f_c (%)", "η0")});
-  Series p1 = series("Eq. 9 fits", Series::Style::error_bars, {}, {}, 0);
-  Series eta0 = series("Eq. 9 fits", Series::Style::error_bars, {}, {}, 1);
+  Series p1 = make_series("Eq. 9 fits", Series::Style::error_bars, {}, {}, 0);
+  Series eta0 = make_series("Eq. 9 fits", Series::Style::error_bars, {}, {}, 1);
   for (const Eq9Group& g : fit.eq9) {
     p1.x.push_back(100 * g.fines_content), p1.y.push_back(g.p1_kpa.value), p1.y_error.push_back(g.p1_kpa.stderr_);
     eta0.x.push_back(100 * g.fines_content), eta0.y.push_back(g.eta0.value),
@@ -341,8 +330,8 @@ Figure fit_parameters(const FitRun& fit, const Published& published) {
   f.series.push_back(std::move(eta0));
   const auto lines = [&](const std::string& title, Series::Style style, double a_f, double b_f, double c_f,
                          double eta_f) {
-    Series a = series(title, style, {0, 30}, {b_f, 30 * a_f / 100 + b_f}, 0);
-    Series b = series(title, style, {0, 30}, {eta_f, 30 * c_f / 100 + eta_f}, 1);
+    Series a = make_series(title, style, {0, 30}, {b_f, 30 * a_f / 100 + b_f}, 0);
+    Series b = make_series(title, style, {0, 30}, {eta_f, 30 * c_f / 100 + eta_f}, 1);
     f.series.push_back(std::move(a));
     f.series.push_back(std::move(b));
   };
@@ -367,7 +356,7 @@ Figure eq10_surface(const StudyInputs& study, const Eq10Result& eq10) {
   double fines_hi = 0;
   for (const ShearRun& r : study.shears) fines_hi = std::max(fines_hi, r.fines_content);
   const double q[5] = {eq10.A.value, eq10.a_f_kpa.value, eq10.b_f_kpa.value, eq10.c_f.value, eq10.eta_f.value};
-  Series mesh = series("Eq. 10 fit", Series::Style::surface, {}, {});
+  Series mesh = make_series("Eq. 10 fit", Series::Style::surface, {}, {});
   constexpr int kRows = 13, kColumns = 25;
   mesh.grid_rows = kRows;
   for (int i = 0; i < kRows; ++i)
@@ -378,7 +367,7 @@ Figure eq10_surface(const StudyInputs& study, const Eq10Result& eq10) {
           mesh.z.push_back(fit::Eq10::stress_ratio(q, fines, sigma));
     }
   f.series.push_back(std::move(mesh));
-  Series points = series("tests", Series::Style::points, {}, {});
+  Series points = make_series("tests", Series::Style::points, {}, {});
   for (const ShearRun& r : study.shears)
     points.x.push_back(r.confining_pressure / kPa), points.y.push_back(100 * r.fines_content),
         points.z.push_back(r.peak_stress_ratio);
