@@ -23,6 +23,7 @@ stages:
       specimen.cell_over_d_max: 8
       specimen.seed: "${seed}"
       pack.target_void_ratio: 0.50
+      pack.friction: null   # the preset's 0: the search sets it
   consolidate:
     program: triax-consolidate
     sections: [consolidate, material, numerics]

@@ -311,6 +311,9 @@ const Config::Given* Config::lookup(const std::string& key, const char* expected
   const auto it = given_.find(key);
   if (it != given_.end()) {
     it->second.used = true;
+    // Null (`key: ~`, `--set key=`) is the default: how a pipeline clears
+    // a value its preset gives.
+    if (it->second.value.IsNull()) return nullptr;
     return &it->second;
   }
   const auto below = given_.lower_bound(key + ".");

@@ -43,6 +43,8 @@ class Config {
   // an earlier set) gave at that key, creating the path if absent.
   void set(const std::string& key_equals_value);
 
+  // Every getter: a key absent, or given as null (`key: ~`, `--set key=`),
+  // takes the default, so a pipeline's `set:` can clear a preset's value.
   double get_double(const std::string& key, double default_value, Range range);
   // Only integer syntax is accepted: 1.5 and 2.0 are refused alike.
   std::int64_t get_int(const std::string& key, std::int64_t default_value, Range range);

@@ -177,6 +177,17 @@ TEST_F(ConfigTest, ListsMustIncreaseStrictlyAndStayInRange) {
   EXPECT_NE(error_of([&] { config.get_double_list("c", {}, any, false); }).find("is not a list"), std::string::npos);
 }
 
+TEST_F(ConfigTest, ANullValueIsTheDefaultAndCountsAsRead) {
+  Config config;
+  config.set("pack.friction=0.3");
+  config.set("pack.friction=");  // a later set clears it, as a pipeline's `set: {pack.friction: null}`
+  config.set("pack.steps=~");
+  EXPECT_FALSE(config.has("pack.friction"));
+  EXPECT_EQ(config.get_double("pack.friction", 0.25, Range{0, 1}), 0.25);
+  EXPECT_EQ(config.get_int("pack.steps", 7, Range{0, 10}), 7);
+  EXPECT_NO_THROW(config.require_all_used());
+}
+
 TEST_F(ConfigTest, StringsBoolsAndOptionals) {
   Config config;
   config.set("specimen.import_csv=data/spheres.csv");
