@@ -12,6 +12,10 @@ function(triax_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 
+# The direction of dependencies, read from the sources (no library linked).
+triax_test(structure_test SOURCES structure/include_layering_test.cpp)
+target_compile_definitions(structure_test PRIVATE TRIAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 triax_test(dem_test LIBS triax_dem SOURCES
   dem/contact_law_test.cpp
   dem/step_forces_test.cpp

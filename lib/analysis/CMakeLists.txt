@@ -6,4 +6,4 @@ add_library(triax_analysis
   subnetworks.cpp
 )
 target_include_directories(triax_analysis PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(triax_analysis PUBLIC triax_dem)
+target_link_libraries(triax_analysis PUBLIC triax_core triax_dem)

@@ -7,4 +7,4 @@ add_library(triax_dem
   system.cpp
 )
 target_include_directories(triax_dem PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(triax_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(triax_dem PUBLIC triax_core Eigen3::Eigen OpenMP::OpenMP_CXX)

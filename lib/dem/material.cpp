@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace triax::dem {
 namespace {

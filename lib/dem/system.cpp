@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/linear_contact.hpp"
 
 namespace triax::dem {

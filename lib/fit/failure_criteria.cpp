@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "fit/criteria.hpp"
 #include "fit/starting_values.hpp"
 

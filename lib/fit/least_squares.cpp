@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "fit/criteria.hpp"
 
 namespace triax::fit {

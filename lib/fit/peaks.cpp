@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/config.hpp"
 #include "io/engine_config.hpp"
 #include "io/state_file.hpp"

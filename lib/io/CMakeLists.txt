@@ -22,6 +22,6 @@ target_include_directories(triax_io PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 # Only the HDF5 C API is used (DEPENDENCIES.md: the 1.10 C++ API cannot turn
 # off time tracking on groups). PUBLIC because io/hdf5.hpp includes <hdf5.h>
 # for the tests and for stages that add their own datasets.
-target_link_libraries(triax_io PUBLIC triax_dem triax_protocols yaml-cpp hdf5::hdf5 OpenMP::OpenMP_CXX PRIVATE PkgConfig::XXHASH)
+target_link_libraries(triax_io PUBLIC triax_core triax_dem triax_protocols yaml-cpp hdf5::hdf5 OpenMP::OpenMP_CXX PRIVATE PkgConfig::XXHASH)
 # The version every artifact's provenance carries (stage_run.cpp only).
 target_compile_definitions(triax_io PRIVATE TRIAX_VERSION="${TRIAX_GIT_DESCRIBE}")

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/hdf5.hpp"
 
 namespace triax::io {

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/hdf5.hpp"
 
 namespace triax::io {

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace triax::io {
 namespace {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/content_hash.hpp"
 #include "io/hdf5.hpp"
 #include "io/stage_run.hpp"

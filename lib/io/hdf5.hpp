@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace triax::io::hdf5 {
 

@@ -5,7 +5,7 @@
 #include <exception>
 #include <iostream>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace triax::io {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/text_file.hpp"
 
 namespace triax::io {

@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/content_hash.hpp"
 #include "io/data_hash.hpp"

@@ -9,7 +9,7 @@
 #include <set>
 #include <type_traits>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/hdf5.hpp"
 
 namespace triax::io {

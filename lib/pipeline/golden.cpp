@@ -8,7 +8,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/artifact_values.hpp"
 
 namespace triax::pipeline {

@@ -16,7 +16,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/data_hash.hpp"
 #include "io/stage_run.hpp"
 #include "pipeline/executor.hpp"

@@ -6,7 +6,7 @@
 #include <vector>
 #include <stdexcept>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "pipeline/scalar_number.hpp"
 
 namespace triax::pipeline {

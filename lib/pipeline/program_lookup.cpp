@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/stage_run.hpp"
 
 namespace triax::pipeline {

@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/checkpoint_file.hpp"
 #include "pipeline/lock_file.hpp"
 #include "pipeline/status.hpp"

@@ -9,7 +9,7 @@
 #include <set>
 #include <thread>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/text_file.hpp"
 #include "pipeline/lock_file.hpp"
 #include "pipeline/store_lock.hpp"

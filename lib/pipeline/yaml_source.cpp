@@ -4,7 +4,7 @@
 #include <fstream>
 #include <map>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace triax::pipeline {
 

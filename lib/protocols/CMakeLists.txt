@@ -9,4 +9,4 @@ add_library(triax_protocols
   throughput_benchmark.cpp
 )
 target_include_directories(triax_protocols PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(triax_protocols PUBLIC triax_dem triax_analysis)
+target_link_libraries(triax_protocols PUBLIC triax_core triax_dem triax_analysis)

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "analysis/rattlers.hpp"
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/measurements.hpp"
 
 namespace triax::protocols {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/system.hpp"
 
 namespace triax::protocols {

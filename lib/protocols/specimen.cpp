@@ -10,7 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace triax::protocols {
 namespace {

@@ -5,7 +5,7 @@
 #include <ctime>
 #include <cmath>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/measurements.hpp"
 #include "protocols/isotropic_compression.hpp"
 #include "protocols/shear_protocol.hpp"

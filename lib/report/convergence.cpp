@@ -8,7 +8,7 @@
 #include <set>
 #include <tuple>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/artifact_values.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/data_hash.hpp"

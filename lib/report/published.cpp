@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/text_file.hpp"
 
 namespace triax::report {

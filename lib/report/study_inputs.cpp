@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/data_hash.hpp"
 #include "io/artifact_values.hpp"
 #include "io/checkpoint_file.hpp"

@@ -12,4 +12,4 @@ add_library(triax_stage
   stage_options.cpp
 )
 target_include_directories(triax_stage PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(triax_stage PUBLIC triax_io triax_protocols triax_analysis triax_fit triax_report)
+target_link_libraries(triax_stage PUBLIC triax_core triax_io triax_protocols triax_analysis triax_fit triax_report)

@@ -9,7 +9,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/config.hpp"
 #include "io/content_hash.hpp"
 #include "io/engine_config.hpp"

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/measurements.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/config.hpp"

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "fit/failure_criteria.hpp"
 #include "fit/fit_artifact.hpp"
 #include "fit/fit_text.hpp"

@@ -11,7 +11,7 @@
 
 #include "analysis/contact_forces.hpp"
 #include "analysis/state_analysis.hpp"
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/program.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/config.hpp"
 #include "io/program.hpp"
 #include "io/stage_run.hpp"

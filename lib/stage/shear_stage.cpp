@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/measurements.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/engine_config.hpp"

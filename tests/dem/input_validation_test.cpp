@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "test_systems.hpp"
 
 namespace triax::dem {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../io/test_support.hpp"
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "fit/fines_groups.hpp"
 #include "fit/peaks.hpp"
 #include "io/state_file.hpp"

@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/system.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/content_hash.hpp"

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/system.hpp"
 #include "io/hdf5.hpp"
 #include "test_support.hpp"

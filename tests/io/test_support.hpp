@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace triax::io::testing {
 

@@ -26,7 +26,7 @@
 #include <thread>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/data_hash.hpp"
 #include "io/config.hpp"
 #include "io/program.hpp"

@@ -1,7 +1,7 @@
 // The study's numbers compiled in from data/, and the parsers' errors.
 #include <gtest/gtest.h>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "report/published.hpp"
 
 namespace triax::report {

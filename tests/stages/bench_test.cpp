@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace triax::stage {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "../fit/synthetic_peaks.hpp"
 #include "../io/test_support.hpp"
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/program.hpp"
 #include "io/state_file.hpp"

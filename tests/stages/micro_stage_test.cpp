@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/linear_contact.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/input_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/measurements.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"

@@ -1,0 +1,95 @@
+// The direction of dependencies (ARCHITECTURE.md), held by the sources
+// themselves: every #include "X/..." in lib/Y must be an edge the house
+// plan allows. A new include across a forbidden edge fails here, naming
+// the file, the line and the rule, before it becomes a habit.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// What each library may include besides itself. core and dem stand on
+// nothing of ours (dem: core only); fit knows nothing of the DEM;
+// pipeline knows nothing of physics.
+const std::map<std::string, std::set<std::string>> kAllowed = {
+    {"core", {}},
+    {"dem", {"core"}},
+    {"analysis", {"core", "dem"}},
+    {"protocols", {"core", "dem", "analysis"}},
+    // io serialises states; run_loop and checkpoint_file (stage runtime,
+    // to move to lib/stage) still read protocols/resumable.hpp.
+    {"io", {"core", "dem", "protocols"}},
+    {"fit", {"core", "io"}},
+    // study_inputs.hpp keeps /history as a protocols::Table.
+    {"report", {"core", "io", "fit", "protocols"}},
+    {"pipeline", {"core", "io"}},
+    {"stage", {"core", "dem", "analysis", "protocols", "io", "fit", "report"}},
+};
+
+struct Violation {
+  std::string where, included, rule;
+};
+
+// Every forbidden include under root/lib, named relative to root.
+std::vector<Violation> violations(const fs::path& root) {
+  const fs::path lib = root / "lib";
+  const std::regex include(R"re(^\s*#\s*include\s*"([a-z_]+)/)re");
+  std::vector<Violation> found;
+  for (const fs::directory_entry& dir : fs::directory_iterator(lib)) {
+    if (!dir.is_directory()) continue;
+    const std::string library = dir.path().filename().string();
+    const auto allowed = kAllowed.find(library);
+    if (allowed == kAllowed.end()) {
+      found.push_back({dir.path().string(), "", "a library the layering test does not know: add it to kAllowed"});
+      continue;
+    }
+    for (const fs::directory_entry& file : fs::recursive_directory_iterator(dir.path())) {
+      const std::string ext = file.path().extension().string();
+      if (ext != ".cpp" && ext != ".hpp" && ext != ".in") continue;
+      std::ifstream in(file.path());
+      std::string line;
+      for (int number = 1; std::getline(in, line); ++number) {
+        std::smatch m;
+        if (!std::regex_search(line, m, include)) continue;
+        const std::string target = m[1];
+        if (target == library || allowed->second.count(target) != 0) continue;
+        if (kAllowed.count(target) == 0) continue;  // not one of ours (e.g. "yaml-cpp/...")
+        found.push_back({fs::relative(file.path(), root).string() + ":" + std::to_string(number), target,
+                         library + " may not include " + target});
+      }
+    }
+  }
+  return found;
+}
+
+TEST(IncludeLayering, EveryIncludeInLibFollowsTheDirectionOfDependencies) {
+  for (const Violation& v : violations(TRIAX_SOURCE_DIR)) ADD_FAILURE() << v.where << ": includes " << v.included << "/: " << v.rule;
+}
+
+TEST(IncludeLayering, TheCheckFindsAForbiddenIncludeAndPassesAnAllowedOne) {
+  const fs::path root = fs::temp_directory_path() / ("triax-layering-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "lib" / "dem");
+  fs::create_directories(root / "lib" / "pipeline");
+  std::ofstream(root / "lib" / "dem" / "step.cpp") << "#include \"core/input_error.hpp\"\n#include <vector>\n"
+                                                       "#include \"io/state_file.hpp\"\n";
+  std::ofstream(root / "lib" / "pipeline" / "run.cpp") << "#include \"pipeline/store.hpp\"\n#include \"io/text_file.hpp\"\n"
+                                                          "  #include \"fit/peaks.hpp\"\n#include \"yaml-cpp/yaml.h\"\n";
+  const std::vector<Violation> found = violations(root);
+  fs::remove_all(root);
+  ASSERT_EQ(found.size(), 2u);
+  std::set<std::string> where = {found[0].where, found[1].where};
+  EXPECT_EQ(where, (std::set<std::string>{"lib/dem/step.cpp:3", "lib/pipeline/run.cpp:3"}));
+  for (const Violation& v : found) EXPECT_NE(v.rule.find("may not include"), std::string::npos) << v.rule;
+}
+
+}  // namespace
