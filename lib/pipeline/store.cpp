@@ -18,6 +18,9 @@ namespace fs = std::filesystem;
 // The stages' name for the checkpoint of --out out.h5 (io/stage_run.hpp,
 // checkpoint_path_for), as the runner runs them.
 constexpr const char* kCheckpoint = "out.checkpoint.h5";
+// Beside it, the logs of the stopped attempts it comes from; it follows the
+// checkpoint into the resumed run's directory, and so into runs/KEY.
+constexpr const char* kEarlierLogs = "log.earlier-attempts.txt";
 
 std::optional<std::string> read_file(const fs::path& path) {
   std::error_code error;
@@ -138,12 +141,21 @@ bool Store::keep_checkpoint(const std::string& run_dir, const std::string& key) 
   const fs::path dir = root_ + "/resume/" + key;
   make_directories(dir);
   move_path(from, dir / kCheckpoint);  // a rename: the old one is replaced whole
+  // The stopped attempt's log, appended to those of the attempts before it.
+  std::ifstream log(fs::path(run_dir) / "log.txt", std::ios::binary);
+  if (log) {
+    std::ofstream earlier(dir / kEarlierLogs, std::ios::binary | std::ios::app);
+    earlier << log.rdbuf();
+  }
   return true;
 }
 
 bool Store::take_checkpoint(const std::string& key, const std::string& run_dir) const {
   if (!has_checkpoint(key)) return false;
-  move_path(fs::path(root_ + "/resume/" + key) / kCheckpoint, fs::path(run_dir) / kCheckpoint);
+  const fs::path dir = root_ + "/resume/" + key;
+  move_path(dir / kCheckpoint, fs::path(run_dir) / kCheckpoint);
+  std::error_code error;
+  if (fs::is_regular_file(dir / kEarlierLogs, error)) move_path(dir / kEarlierLogs, fs::path(run_dir) / kEarlierLogs);
   remove_tree(root_ + "/resume/" + key);
   return true;
 }

@@ -9,7 +9,9 @@
 //   STORE/failed/KEY/    the last failed attempt at KEY (its log.txt)
 //   STORE/resume/KEY/    out.checkpoint.h5 of a stopped or killed run of
 //                        KEY, which the next attempt at KEY resumes
-//                        (the program's --resume); gone once KEY is made
+//                        (the program's --resume), and
+//                        log.earlier-attempts.txt, the stopped attempts'
+//                        logs, which the resumed run keeps beside its own
 //   STORE/by-name/PLAN/ID -> ../../runs/KEY   human-friendly names
 //   STORE/lock           held by the runner that writes (store_lock.hpp)
 // Nothing under runs/ is ever half-written: an entry appears by one rename.

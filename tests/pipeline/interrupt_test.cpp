@@ -135,6 +135,10 @@ TEST_F(InterruptTest, AStoppedRunsCheckpointIsKeptAndTheNextRunResumesItToTheSam
   EXPECT_TRUE(contains(consolidate_log, "resumed at step " + std::to_string(stopped_at))) << consolidate_log;
   EXPECT_EQ(key_of("consolidate"), key);
   EXPECT_EQ(dir_entries("resume"), Ids{});  // used up
+  // The stopped attempt's log stays with the run that finished it.
+  const std::string earlier =
+      testing::read_text(store().entry_dir(key_of("consolidate")) + "/log.earlier-attempts.txt");
+  EXPECT_TRUE(contains(earlier, "stopped at step " + std::to_string(stopped_at))) << earlier;
   // The artifacts do not depend on the stop (the fake's steps change nothing;
   // the stages' own resume tests show it for real protocols).
   EXPECT_EQ(io::data_hash(output_of("fit")), uninterrupted);
