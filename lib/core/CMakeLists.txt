@@ -1,5 +1,6 @@
-# lib/core: what every layer uses and no physics (ARCHITECTURE.md): for
-# now the error type that bad input raises. Header-only; every library
-# links it, and it links nothing of ours.
-add_library(triax_core INTERFACE)
-target_include_directories(triax_core INTERFACE ${CMAKE_SOURCE_DIR}/lib)
+# lib/core: what every layer uses and no physics (ARCHITECTURE.md): the
+# error type of bad input and all hashing. Every library links it; it
+# links nothing of ours.
+add_library(triax_core STATIC hash.cpp)
+target_include_directories(triax_core PUBLIC ${CMAKE_SOURCE_DIR}/lib)
+target_link_libraries(triax_core PRIVATE PkgConfig::XXHASH)

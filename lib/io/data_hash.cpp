@@ -1,7 +1,5 @@
 #include "io/data_hash.hpp"
 
-#include <xxhash.h>
-
 #include <cstdint>
 #include <cstring>
 #include <exception>
@@ -9,9 +7,8 @@
 #include <vector>
 
 #include "core/input_error.hpp"
-#include "io/content_hash.hpp"
+#include "core/hash.hpp"
 #include "io/hdf5.hpp"
-#include "io/stage_run.hpp"
 
 namespace triax::io {
 namespace {
@@ -25,10 +22,7 @@ constexpr const char* kCommitAttribute = "program_version";
 
 class Hasher {
  public:
-  Hasher() : state_(XXH3_createState(), XXH3_freeState) {
-    if (!state_ || XXH3_64bits_reset(state_.get()) != XXH_OK) throw std::runtime_error("data_hash: out of memory");
-  }
-  void bytes(const void* data, std::size_t size) { XXH3_64bits_update(state_.get(), data, size); }
+  void bytes(const void* data, std::size_t size) { state_.add(data, size); }
   // Length first, so that ("ab", "c") and ("a", "bc") differ.
   void text(const char* s) {
     const std::uint64_t n = s == nullptr ? UINT64_MAX : std::strlen(s);
@@ -36,10 +30,10 @@ class Hasher {
     if (s != nullptr) bytes(s, n);
   }
   void number(std::uint64_t v) { bytes(&v, sizeof v); }
-  std::string digest() const { return hex(XXH3_64bits_digest(state_.get())); }
+  std::string digest() const { return core::hex(state_.value()); }
 
  private:
-  std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> state_;
+  core::StreamHash state_;
 };
 
 // Shape, type class and values of a dataset or attribute. Values are read
@@ -164,8 +158,8 @@ void hash_group(Hasher& h, hid_t group, const std::string& path) {
 
 std::string data_hash(const std::string& path) {
   hdf5::silence_error_printing();
-  // Not HDF5 (or unreadable): the bytes, with file_hash's errors.
-  if (H5Fis_hdf5(path.c_str()) <= 0) return file_hash(path);
+  // Not HDF5 (or unreadable): the bytes, with core::file_hash's errors.
+  if (H5Fis_hdf5(path.c_str()) <= 0) return core::file_hash(path);
   return hdf5::reading(path, [&] {
     const Id file(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path), H5Fclose);
     Hasher h;

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <unistd.h>
-#include <xxhash.h>
 #include <yaml-cpp/emitter.h>
 #include <yaml-cpp/emittermanip.h>
 
@@ -15,7 +14,7 @@
 
 #include "core/input_error.hpp"
 #include "io/checkpoint_file.hpp"
-#include "io/content_hash.hpp"
+#include "core/hash.hpp"
 #include "io/data_hash.hpp"
 #include "io/text_file.hpp"
 
@@ -45,23 +44,6 @@ std::string host_name() {
 std::string checkpoint_path_for(const std::string& out_path) { return without_h5(out_path) + ".checkpoint.h5"; }
 std::string run_record_path_for(const std::string& out_path) { return without_h5(out_path) + ".run.yaml"; }
 
-std::string file_hash(const std::string& path) {
-  std::error_code error;
-  if (fs::is_directory(path, error)) throw InputError(path + ": is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot be read (no such file or no permission)");
-  const std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> state(XXH3_createState(), XXH3_freeState);
-  if (!state || XXH3_64bits_reset(state.get()) != XXH_OK) throw std::runtime_error("file_hash: out of memory");
-  // Streamed: inputs (a consolidation with many states) may be large.
-  std::vector<char> block(1 << 20);
-  while (in) {
-    in.read(block.data(), static_cast<std::streamsize>(block.size()));
-    const auto got = static_cast<std::size_t>(in.gcount());
-    if (got > 0) XXH3_64bits_update(state.get(), block.data(), got);
-  }
-  if (in.bad()) throw InputError(path + ": read error while hashing");
-  return hex(XXH3_64bits_digest(state.get()));
-}
 
 std::optional<double> available_memory_bytes() {
   std::ifstream in("/proc/meminfo");

@@ -21,16 +21,12 @@ namespace triax::io {
 std::string checkpoint_path_for(const std::string& out_path);
 std::string run_record_path_for(const std::string& out_path);
 
-// Hex XXH3-64 of the file's bytes, read in blocks. InputError naming the
-// file if it cannot be read.
-std::string file_hash(const std::string& path);
-
 // MemAvailable of /proc/meminfo, bytes; none where it cannot be read.
 std::optional<double> available_memory_bytes();
 
 // program_version is the build's `git describe` (fixed at configure time,
 // so reruns of one build hash equal); parameters the resolved YAML of the
-// keys read so far (read them all first); one file_hash per input.
+// keys read so far (read them all first); one core::file_hash per input.
 Provenance make_provenance(const std::string& program, const Config& config,
                            const std::vector<std::string>& input_paths);
 

@@ -19,7 +19,7 @@
 namespace triax::pipeline {
 
 struct GoldenRun {
-  std::string output;  // io::file_hash of the blessed out.h5
+  std::string output;  // core::file_hash of the blessed out.h5
   std::map<std::string, std::vector<double>> quantities;
   bool operator==(const GoldenRun&) const = default;
 };

@@ -31,7 +31,7 @@ struct LockEntry {
   std::string program_hash;
   std::string config_hash;
   std::vector<InputHash> inputs;
-  std::string output;  // io::file_hash of out.h5
+  std::string output;  // core::file_hash of out.h5
 
   bool operator==(const LockEntry&) const = default;
 };

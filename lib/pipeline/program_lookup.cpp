@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/input_error.hpp"
-#include "io/stage_run.hpp"
+#include "core/hash.hpp"
 
 namespace triax::pipeline {
 
@@ -51,7 +51,7 @@ const ProgramIdentity& ProgramIdentities::of(const std::string& name) {
   auto found = known_.find(name);
   if (found == known_.end()) {
     std::string path = lookup_.find(name);
-    std::string hash = io::file_hash(path);
+    std::string hash = core::file_hash(path);
     found = known_.emplace(name, ProgramIdentity{std::move(path), std::move(hash)}).first;
   }
   return found->second;

@@ -28,7 +28,7 @@ class ProgramLookup {
 // A program as a run key sees it: where it is and the hash of its bytes.
 struct ProgramIdentity {
   std::string path;
-  std::string hash;  // io::file_hash of the executable
+  std::string hash;  // core::file_hash of the executable
 };
 
 // Each program found and hashed once per command (a rebuilt program is seen

@@ -16,15 +16,13 @@ struct InputHash {
 };
 
 struct RunKey {
-  std::string program_hash;  // io::file_hash of the program's executable
-  std::string config_hash;   // of the config text given with --config
+  std::string program_hash;  // core::file_hash of the program's executable
+  std::string config_hash;   // core::text_hash of the config text given with --config
   std::vector<InputHash> inputs;  // in --in order
   std::string key;           // hex XXH3-64 over all of the above
 
   bool operator==(const RunKey&) const = default;
 };
-
-std::string text_hash(const std::string& text);
 
 // Equal components give equal keys; any change to one changes the key.
 RunKey make_run_key(const std::string& program_hash, const std::string& config_yaml, std::vector<InputHash> inputs);

@@ -11,6 +11,7 @@
 
 #include "core/input_error.hpp"
 #include "io/config.hpp"
+#include "core/hash.hpp"
 #include "io/content_hash.hpp"
 #include "io/engine_config.hpp"
 #include "io/program.hpp"
@@ -109,7 +110,7 @@ int run_bench_stage(const BenchOptions& options) {
   std::printf("mean_wall_stress_kpa: %.3f\nunbalanced_force_ratio: %.3e\n", r.mean_wall_stress / 1e3,
               r.unbalanced_ratio);
   std::printf("peak_memory_mib: %.1f\nstate_hash: %s\nparticle_steps_per_second: %.6e\n",
-              static_cast<double>(usage.ru_maxrss) / 1024.0, io::hex(io::motion_state_hash(end.particles)).c_str(),
+              static_cast<double>(usage.ru_maxrss) / 1024.0, core::hex(io::motion_state_hash(end.particles)).c_str(),
               r.particle_steps_per_second);
   return 0;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/hash.hpp"
 #include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "test_support.hpp"
@@ -45,7 +46,7 @@ TEST_F(DataHash, AnotherCommitWithTheSameDataHashesEqual) {
   Content other;
   other.version = "v2-7-gdef-dirty";
   const std::string a = write("a.h5", Content{}), b = write("b.h5", other);
-  EXPECT_NE(file_hash(a), file_hash(b));  // the commit id is in the bytes
+  EXPECT_NE(core::file_hash(a), core::file_hash(b));  // the commit id is in the bytes
   EXPECT_EQ(data_hash(a), data_hash(b));
   EXPECT_EQ(data_hash(a), data_hash(a));
   EXPECT_EQ(data_hash(a).size(), 16u);
@@ -66,7 +67,7 @@ TEST_F(DataHash, EveryChangeOfWhatItSaysHashesUnequal) {
 
 TEST_F(DataHash, AFileThatIsNotHdf5HashesAsItsBytes) {
   std::ofstream(file("spheres.csv")) << "x,y,z,r\n0,0,0,1e-4\n";
-  EXPECT_EQ(data_hash(file("spheres.csv")), file_hash(file("spheres.csv")));
+  EXPECT_EQ(data_hash(file("spheres.csv")), core::file_hash(file("spheres.csv")));
   EXPECT_NE(error_of([&] { data_hash(file("absent.h5")); }).find(file("absent.h5")), std::string::npos);
 }
 

@@ -13,6 +13,7 @@
 #include "core/input_error.hpp"
 #include "dem/system.hpp"
 #include "io/checkpoint_file.hpp"
+#include "core/hash.hpp"
 #include "io/content_hash.hpp"
 #include "io/data_hash.hpp"
 #include "io/stage_run.hpp"
@@ -220,11 +221,11 @@ TEST_F(RunLoopTest, ZeroChunkIsRefused) {
 TEST_F(RunLoopTest, FileHashIsXxh3OfTheBytes) {
   const std::string text(3 << 20, 'x');  // several read blocks
   std::ofstream(file("in.h5"), std::ios::binary) << text;
-  EXPECT_EQ(file_hash(file("in.h5")), hex(hash_bytes(text.data(), text.size())));
+  EXPECT_EQ(core::file_hash(file("in.h5")), core::hex(core::hash_bytes(text.data(), text.size())));
   std::ofstream(file("empty"), std::ios::binary).flush();
-  EXPECT_EQ(file_hash(file("empty")), hex(hash_bytes("", 0)));
-  EXPECT_NE(error_of([&] { file_hash(file("absent.h5")); }).find(file("absent.h5")), std::string::npos);
-  EXPECT_NE(error_of([&] { file_hash(dir_.string()); }).find("is a directory"), std::string::npos);
+  EXPECT_EQ(core::file_hash(file("empty")), core::hex(core::hash_bytes("", 0)));
+  EXPECT_NE(error_of([&] { core::file_hash(file("absent.h5")); }).find(file("absent.h5")), std::string::npos);
+  EXPECT_NE(error_of([&] { core::file_hash(dir_.string()); }).find("is a directory"), std::string::npos);
 }
 
 TEST_F(RunLoopTest, ProvenanceCarriesParametersAndInputHashes) {
