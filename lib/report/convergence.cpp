@@ -23,6 +23,8 @@ constexpr double kSameCell = 0.10;  // relative: cells closer than this are one 
 // A test's curves figure draws the networks' panel for at most this many
 // runs: three curves a run, and a legend that still reads.
 constexpr std::size_t kMostRunsWithNetworks = 4;
+// A test's curves figure draws every run up to this many (a legend's worth).
+constexpr std::size_t kMostCurves = 12;
 // The F-F curve is drawn as points, about this many along the test.
 constexpr std::size_t kNetworkPoints = 60;
 
@@ -398,18 +400,25 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
   else
     plan.figures.push_back(std::move(size));
 
-  // One curves figure per test run more than once, in the groups' order.
-  std::vector<std::vector<std::size_t>> tests;  // run indices, by test id
+  // One curves figure per test run more than once, in the groups' order;
+  // a test of more runs than a legend holds shows one seed per group.
+  std::vector<std::vector<std::size_t>> tests, firsts;  // run indices, by test id
   for (const ConvergenceGroup& g : groups) {
-    if (g.test >= tests.size()) tests.resize(g.test + 1);
+    if (g.test >= tests.size()) tests.resize(g.test + 1), firsts.resize(g.test + 1);
     tests[g.test].insert(tests[g.test].end(), g.runs.begin(), g.runs.end());
+    firsts[g.test].push_back(g.runs.front());
   }
   bool any_curves = false;
-  for (const std::vector<std::size_t>& members : tests)
-    if (members.size() > 1) {
-      plan.figures.push_back(curves_figure(runs, members));
-      any_curves = true;
-    }
+  for (std::size_t t = 0; t < tests.size(); ++t) {
+    if (tests[t].size() < 2) continue;
+    const bool all = tests[t].size() <= kMostCurves;
+    Figure f = curves_figure(runs, all ? tests[t] : firsts[t]);
+    if (!all)
+      f.caption += " One seed of each cell and inertial number (" + std::to_string(firsts[t].size()) + " of " +
+                   std::to_string(tests[t].size()) + " runs).";
+    plan.figures.push_back(std::move(f));
+    any_curves = true;
+  }
   if (!any_curves) plan.not_drawn.push_back("curves_*: no test was run more than once");
   return plan;
 }

@@ -170,6 +170,18 @@ TEST(ConvergencePlan, DrawsEachRepeatedTestsCurvesAndTheNetworksAtThePeak) {
   EXPECT_EQ(table->rows[0][9], number(100 * at.cc / sum, 3) + "%");
 }
 
+TEST(ConvergencePlan, ATestOfManyRunsShowsOneSeedPerGroup) {
+  // 5 cells x 3 seeds: 15 runs, more than a legend holds; one per cell.
+  std::vector<ConvergenceRun> runs;
+  for (int c = 0; c < 5; ++c)
+    for (int seed = 0; seed < 3; ++seed) runs.push_back(with_curves(runs.size(), 100, 4 + 2 * c, 0));
+  const ConvergencePlan plan = convergence_plan(runs, group_convergence_runs(runs, 0.01), {});
+  const Figure* curves = figure(plan, "curves_fc0_100kpa");
+  ASSERT_NE(curves, nullptr);
+  EXPECT_EQ(curves->series.size(), 5u);
+  EXPECT_NE(curves->caption.find("(5 of 15 runs)"), std::string::npos) << curves->caption;
+}
+
 TEST(ConvergencePlan, SaysWhatItCannotDraw) {
   const std::vector<ConvergenceRun> runs = {run(0, 0.0, 100, 1e-3, 8, 1.0)};
   const ConvergencePlan plan = convergence_plan(runs, group_convergence_runs(runs, 0.01), {});
