@@ -171,8 +171,7 @@ class Execution {
     if (stopping_) {
       store_.discard_run(r.run_dir);
       phase_[r.id] = Phase::failed;
-      summary_.runs.push_back({r.id, Outcome::interrupted, r.key.key, kept ? how + ", checkpoint kept" : how, "",
-                               seconds});
+      summary_.runs.push_back({r.id, Outcome::interrupted, r.key.key, how, "", seconds, kept});
       return;
     }
     const std::string log = store_.keep_failure(r.run_dir, r.key.key);
@@ -182,7 +181,7 @@ class Execution {
     const std::string tail = log_tail(log, 10);
     if (!tail.empty()) text += "\n" + tail;
     settings_.progress(text);
-    summary_.runs.push_back({r.id, Outcome::failed, r.key.key, how, log, seconds});
+    summary_.runs.push_back({r.id, Outcome::failed, r.key.key, how, log, seconds, kept});
   }
 
   // SIGINT or SIGTERM: stop the programs, wait for them, keep what finished
@@ -293,8 +292,7 @@ std::string summary_text(const ExecutionSummary& summary) {
     if (run.outcome == Outcome::blocked) text += "\n  blocked: " + run.id + " (" + run.why + ")";
     if (run.outcome == Outcome::interrupted)
       text += "\n  interrupted: " + run.id +
-              (run.why.find("checkpoint kept") != std::string::npos ? " (its checkpoint is kept: the next run resumes it)"
-                                                                    : " (not kept)");
+              (run.checkpoint_kept ? " (its checkpoint is kept: the next run resumes it)" : " (not kept)");
   }
   return text;
 }

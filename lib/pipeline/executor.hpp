@@ -28,6 +28,7 @@ struct RunOutcome {
   std::string why;
   std::string log;  // ran, failed: the program's log
   double seconds = 0.0;
+  bool checkpoint_kept = false;  // failed, interrupted: in STORE/resume/KEY for the next attempt
 };
 
 struct ExecutionSummary {

@@ -144,6 +144,16 @@ TEST_F(InterruptTest, AStoppedRunsCheckpointIsKeptAndTheNextRunResumesItToTheSam
   EXPECT_EQ(io::data_hash(output_of("fit")), uninterrupted);
 }
 
+TEST(InterruptSummary, SaysWhetherAnInterruptedRunsCheckpointWasKept) {
+  ExecutionSummary summary;
+  summary.interrupted = true;
+  summary.runs = {{"shear[p=100]", Outcome::interrupted, "k1", "exit 3", "", 9.0, true},
+                  {"fit", Outcome::interrupted, "k2", "killed by signal 15", "", 1.0, false}};
+  const std::string text = summary_text(summary);
+  EXPECT_TRUE(contains(text, "interrupted: shear[p=100] (its checkpoint is kept: the next run resumes it)")) << text;
+  EXPECT_TRUE(contains(text, "interrupted: fit (not kept)")) << text;
+}
+
 TEST_F(InterruptTest, AKilledRunnersCheckpointIsFoundInTmpAndResumed) {
   set_config("consolidate", testing::fake_config(2, "  steps: 200\n  step_seconds: 0.01\n"));
   const pid_t runner = start_runner();
