@@ -34,12 +34,28 @@ $d7 << EOD
 1e-04 -6.905098525969239
 0.001 -7.615598542953974
 EOD
+$d8 << EOD
+1e-04 1.1336588415077533
+0.001 1.2237146715199088
+EOD
+$d9 << EOD
+1e-04 -7.891169249980097
+0.001 -8.404401035570203
+EOD
+$d10 << EOD
+1e-04 1.2141338091930718
+0.001 1.2840918632067035
+EOD
+$d11 << EOD
+1e-04 -9.444522939016101
+0.001 -10.99384522382688
+EOD
 
 # Every text is printed as written (noenhanced terminals: f_c is not a subscript).
 set key outside right top vertical
 set grid back lt 1 lc rgb '#d9d9d9'
 set lmargin 12
-set rmargin 39
+set rmargin 40
 
 set terminal svg size 900,650 dynamic font "Sans,12" noenhanced
 set output "convergence_rate.svg"
@@ -55,7 +71,9 @@ set yrange [*:*]
 plot $d0 using 1:2 title "f_c = 0%, 100 kPa, 4.08 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#1f77b4', \
   $d2 using 1:2 title "f_c = 0%, 100 kPa, 6.05 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#ff7f0e', \
   $d4 using 1:2 title "f_c = 0%, 100 kPa, 8.02 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#2ca02c', \
-  $d6 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728'
+  $d6 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728', \
+  $d8 using 1:2 title "f_c = 0%, 100 kPa, 14.9 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#9467bd', \
+  $d10 using 1:2 title "f_c = 20%, 100 kPa, 7.96 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
 # Panel 2 of 2
 unset title
 set xlabel "inertial number I"
@@ -67,7 +85,9 @@ set yrange [*:*]
 plot $d1 using 1:2 title "f_c = 0%, 100 kPa, 4.08 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#1f77b4', \
   $d3 using 1:2 title "f_c = 0%, 100 kPa, 6.05 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#ff7f0e', \
   $d5 using 1:2 title "f_c = 0%, 100 kPa, 8.02 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#2ca02c', \
-  $d7 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728'
+  $d7 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728', \
+  $d9 using 1:2 title "f_c = 0%, 100 kPa, 14.9 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#9467bd', \
+  $d11 using 1:2 title "f_c = 20%, 100 kPa, 7.96 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
 unset multiplot
 unset output
 
@@ -85,7 +105,9 @@ set yrange [*:*]
 plot $d0 using 1:2 title "f_c = 0%, 100 kPa, 4.08 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#1f77b4', \
   $d2 using 1:2 title "f_c = 0%, 100 kPa, 6.05 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#ff7f0e', \
   $d4 using 1:2 title "f_c = 0%, 100 kPa, 8.02 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#2ca02c', \
-  $d6 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728'
+  $d6 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728', \
+  $d8 using 1:2 title "f_c = 0%, 100 kPa, 14.9 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#9467bd', \
+  $d10 using 1:2 title "f_c = 20%, 100 kPa, 7.96 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
 # Panel 2 of 2
 unset title
 set xlabel "inertial number I"
@@ -97,6 +119,8 @@ set yrange [*:*]
 plot $d1 using 1:2 title "f_c = 0%, 100 kPa, 4.08 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#1f77b4', \
   $d3 using 1:2 title "f_c = 0%, 100 kPa, 6.05 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#ff7f0e', \
   $d5 using 1:2 title "f_c = 0%, 100 kPa, 8.02 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#2ca02c', \
-  $d7 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728'
+  $d7 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728', \
+  $d9 using 1:2 title "f_c = 0%, 100 kPa, 14.9 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#9467bd', \
+  $d11 using 1:2 title "f_c = 20%, 100 kPa, 7.96 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
 unset multiplot
 unset output
