@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "io/yaml_text.hpp"
 
 namespace triax::io {
 namespace {
@@ -46,16 +47,6 @@ bool has_empty_component(const std::string& key) {
          key.find("..") != std::string::npos;
 }
 
-// The offending value as the user wrote it (flow style for lists and maps).
-std::string show(const YAML::Node& node) {
-  if (node.IsNull()) return "null";
-  if (node.IsScalar()) return node.Scalar().empty() ? "\"\"" : node.Scalar();
-  YAML::Emitter out;
-  out.SetSeqFormat(YAML::Flow);
-  out.SetMapFormat(YAML::Flow);
-  out << node;
-  return out.c_str();
-}
 
 // Shortest text that reads back to the same double; for range descriptions.
 std::string shortest(double value) {
@@ -171,9 +162,9 @@ double checked_double(const std::string& origin, const std::string& key, const Y
                       const Range& range) {
   double value = 0;
   const auto parsed = node.IsScalar() ? parse_double(node.Scalar(), value) : NumberParse::not_a_number;
-  if (parsed == NumberParse::not_a_number) refuse_value(origin, key, show(node), "is not a number");
+  if (parsed == NumberParse::not_a_number) refuse_value(origin, key, yaml_text(node), "is not a number");
   if (parsed == NumberParse::out_of_range || !range.contains(value)) {
-    refuse_value(origin, key, show(node), "is outside the allowed range " + range.describe());
+    refuse_value(origin, key, yaml_text(node), "is outside the allowed range " + range.describe());
   }
   return value;
 }
@@ -235,7 +226,7 @@ Config Config::from_file(const std::string& path) {
   Config config;
   config.source_ = path;
   if (root.IsNull()) return config;  // an empty file: all defaults
-  if (!root.IsMap()) refuse(path, "the configuration must be a YAML mapping of keys, not " + show(root));
+  if (!root.IsMap()) refuse(path, "the configuration must be a YAML mapping of keys, not " + yaml_text(root));
   config.insert_tree("", root, path, "");
   return config;
 }
@@ -270,7 +261,7 @@ void Config::insert_tree(const std::string& key, const YAML::Node& node, const s
   }
   // An empty map adds nothing: it is a section with every default.
   for (const auto& entry : node) {
-    if (!entry.first.IsScalar()) refuse(origin, "key " + show(entry.first) + " under '" + key + "' is not a name");
+    if (!entry.first.IsScalar()) refuse(origin, "key " + yaml_text(entry.first) + " under '" + key + "' is not a name");
     const std::string name = entry.first.Scalar();
     const std::string child = key.empty() ? name : key + "." + name;
     if (has_empty_component(name)) refuse(origin, "'" + child + "' has an empty key");
@@ -305,7 +296,7 @@ const Config::Given* Config::lookup(const std::string& key, const char* expected
       it->second.used = true;
       continue;
     }
-    refuse_value(it->second.origin, prefix, show(it->second.value),
+    refuse_value(it->second.origin, prefix, yaml_text(it->second.value),
                  "is not a section (reading '" + key + "')");
   }
   const auto it = given_.find(key);
@@ -318,7 +309,7 @@ const Config::Given* Config::lookup(const std::string& key, const char* expected
   }
   const auto below = given_.lower_bound(key + ".");
   if (below != given_.end() && starts_with(below->first, key + ".")) {
-    refuse(below->second.origin, key + " is a section (" + below->first + " = " + show(below->second.value) +
+    refuse(below->second.origin, key + " is a section (" + below->first + " = " + yaml_text(below->second.value) +
                                      "), not " + expected);
   }
   return nullptr;
@@ -353,10 +344,10 @@ std::int64_t Config::get_int(const std::string& key, std::int64_t default_value,
   std::int64_t value = default_value;
   if (given) {
     const auto parsed = given->value.IsScalar() ? parse_int(given->value.Scalar(), value) : NumberParse::not_a_number;
-    if (parsed == NumberParse::not_a_number) refuse_value(given->origin, key, show(given->value), "is not an integer");
-    if (parsed == NumberParse::out_of_range) refuse_value(given->origin, key, show(given->value), "is too large for an integer");
+    if (parsed == NumberParse::not_a_number) refuse_value(given->origin, key, yaml_text(given->value), "is not an integer");
+    if (parsed == NumberParse::out_of_range) refuse_value(given->origin, key, yaml_text(given->value), "is too large for an integer");
     if (!range.contains(static_cast<double>(value))) {
-      refuse_value(given->origin, key, show(given->value), "is outside the allowed range " + range.describe());
+      refuse_value(given->origin, key, yaml_text(given->value), "is outside the allowed range " + range.describe());
     }
   }
   record(key, std::to_string(value));
@@ -367,7 +358,7 @@ bool Config::get_bool(const std::string& key, bool default_value) {
   const Given* given = lookup(key, "true or false");
   bool value = default_value;
   if (given && !YAML::convert<bool>::decode(given->value, value)) {
-    refuse_value(given->origin, key, show(given->value), "is not true or false");
+    refuse_value(given->origin, key, yaml_text(given->value), "is not true or false");
   }
   record(key, value ? "true" : "false");
   return value;
@@ -377,7 +368,7 @@ std::string Config::get_string(const std::string& key, const std::string& defaul
   const Given* given = lookup(key, "a string");
   std::string value = default_value;
   if (given) {
-    if (!given->value.IsScalar()) refuse_value(given->origin, key, show(given->value), "is not a string");
+    if (!given->value.IsScalar()) refuse_value(given->origin, key, yaml_text(given->value), "is not a string");
     value = given->value.Scalar();
   }
   record(key, render_string(value));
@@ -388,7 +379,7 @@ std::optional<std::string> Config::get_optional_string(const std::string& key) {
   const Given* given = lookup(key, "a string");
   std::optional<std::string> value;
   if (given && !given->value.IsNull()) {
-    if (!given->value.IsScalar()) refuse_value(given->origin, key, show(given->value), "is not a string");
+    if (!given->value.IsScalar()) refuse_value(given->origin, key, yaml_text(given->value), "is not a string");
     value = given->value.Scalar();
   }
   record(key, value ? render_string(*value) : "null");
@@ -401,7 +392,7 @@ std::vector<double> Config::get_double_list(const std::string& key, std::vector<
   std::vector<double> values = std::move(default_value);
   if (given) {
     if (!given->value.IsSequence()) {
-      refuse_value(given->origin, key, show(given->value), "is not a list of numbers such as [1, 2]");
+      refuse_value(given->origin, key, yaml_text(given->value), "is not a list of numbers such as [1, 2]");
     }
     values.clear();
     for (std::size_t i = 0; i < given->value.size(); ++i) {
@@ -410,7 +401,7 @@ std::vector<double> Config::get_double_list(const std::string& key, std::vector<
     }
     for (std::size_t i = 1; strictly_increasing && i < values.size(); ++i) {
       if (!(values[i] > values[i - 1])) {
-        refuse_value(given->origin, key, show(given->value),
+        refuse_value(given->origin, key, yaml_text(given->value),
                      "is not strictly increasing (element " + std::to_string(i) + ")");
       }
     }

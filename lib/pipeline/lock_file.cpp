@@ -12,6 +12,7 @@
 
 #include "io/text_file.hpp"
 #include "pipeline/runs_file.hpp"
+#include "io/yaml_text.hpp"
 
 namespace triax::pipeline {
 
@@ -38,7 +39,7 @@ LockFile read_lock_file(const std::string& path) {
       }
       if (field.value.node.IsNull()) continue;
       if (!field.value.node.IsSequence())
-        fail(field.value_at(), where + ".inputs must be a list of {id, output}, not " + show(field.value.node));
+        fail(field.value_at(), where + ".inputs must be a list of {id, output}, not " + io::yaml_text(field.value.node));
       for (const YAML::Node& item : field.value.node) {
         const SourceNode input{item, path};
         const std::vector<MapEntry> parts = map_entries(input, field.key_at, where + ".inputs[]");

@@ -6,6 +6,8 @@
 
 #include "pipeline/plan_expansion.hpp"
 #include "pipeline/scalar_number.hpp"
+#include "io/yaml_text.hpp"
+#include "core/text.hpp"
 
 namespace triax::pipeline {
 namespace {
@@ -35,11 +37,6 @@ void require_variable_name(const MapEntry& entry) {
        "'" + entry.key + "' is not a variable name, expected letters, digits and _, not starting with a digit");
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
 
 // The keys of a list's elements: none when they are single values. A list
 // of mappings (zipped foreach values) must have the same keys, variable
@@ -55,13 +52,13 @@ std::vector<std::string> element_keys(const SourceNode& list, const SourceLocati
     const SourceLocation at = value.where(fallback);
     if (!element.IsScalar() && !element.IsMap()) {
       fail(at, "an element of " + what + " must be a single value or a mapping of variables to single values, not " +
-                   show(element));
+                   io::yaml_text(element));
     }
     if (first) {
       maps = element.IsMap();
       first = false;
     } else if (element.IsMap() != maps) {
-      fail(at, "an element of " + what + " is " + (maps ? "the single value " + show(element) : "a mapping") +
+      fail(at, "an element of " + what + " is " + (maps ? "the single value " + io::yaml_text(element) : "a mapping") +
                    " but its first element is " + (maps ? "a mapping" : "a single value") + ", " + expected);
     }
     if (!maps) continue;
@@ -70,7 +67,7 @@ std::vector<std::string> element_keys(const SourceNode& list, const SourceLocati
       require_variable_name(entry);
       if (!entry.value.node.IsScalar()) {
         fail(entry.value_at(), "'" + entry.key + "' in an element of " + what + " must be a single value, not " +
-                                   show(entry.value.node));
+                                   io::yaml_text(entry.value.node));
       }
       names.push_back(entry.key);
     }
@@ -84,8 +81,8 @@ std::vector<std::string> element_keys(const SourceNode& list, const SourceLocati
     std::sort(sorted_names.begin(), sorted_names.end());
     std::sort(sorted_keys.begin(), sorted_keys.end());
     if (sorted_names != sorted_keys) {
-      fail(at, "an element of " + what + " has the keys " + joined(names) +
-                   ", expected the keys of its first element: " + joined(keys));
+      fail(at, "an element of " + what + " has the keys " + core::joined(names) +
+                   ", expected the keys of its first element: " + core::joined(keys));
     }
   }
   return keys;
@@ -99,7 +96,7 @@ Variables read_vars(const MapEntry& section) {
     if (value.IsSequence()) {
       element_keys(entry.value, entry.value_at(), "variable '" + entry.key + "'");
     } else if (!value.IsScalar()) {
-      fail(entry.value_at(), "variable '" + entry.key + "' must be a value or a list of values, not " + show(value));
+      fail(entry.value_at(), "variable '" + entry.key + "' must be a value or a list of values, not " + io::yaml_text(value));
     }
     vars.emplace(entry.key, entry.value);
   }
@@ -115,7 +112,7 @@ SourceNode read_config(const MapEntry& entry, const std::string& directory) {
   }
   if (!config.node.IsNull() && !config.node.IsMap()) {
     fail(config.where(entry.value_at()),
-         "the config must be a mapping of sections or the name of a YAML file, not " + show(config.node));
+         "the config must be a mapping of sections or the name of a YAML file, not " + io::yaml_text(config.node));
   }
   return config;
 }
@@ -141,12 +138,12 @@ ForeachDecl read_foreach_variable(const MapEntry& entry, const Variables& vars) 
       list = variable(*name, list.node.Scalar(), entry.value_at(), vars);
       if (!list.node.IsSequence()) {
         fail(entry.value_at(), "foreach variable '" + entry.key + "' must be " + expected + "; '" + *name +
-                                   "' is the single value " + show(list.node));
+                                   "' is the single value " + io::yaml_text(list.node));
       }
     }
   }
   if (!list.node.IsSequence()) {
-    fail(entry.value_at(), "foreach variable '" + entry.key + "' must be " + expected + ", not " + show(list.node));
+    fail(entry.value_at(), "foreach variable '" + entry.key + "' must be " + expected + ", not " + io::yaml_text(list.node));
   }
   if (list.node.size() == 0) {
     fail(entry.value_at(), "foreach variable '" + entry.key + "' has no values, expected at least one");
@@ -176,7 +173,7 @@ ForeachDecl read_foreach_variable(const MapEntry& entry, const Variables& vars) 
                      " at line " + std::to_string(rows_at[i].line) +
                      "), expected distinct values: each run id must be unique");
       }
-      fail(at, what + " has the element " + show(element) + " twice (first at line " + std::to_string(rows_at[i].line) +
+      fail(at, what + " has the element " + io::yaml_text(element) + " twice (first at line " + std::to_string(rows_at[i].line) +
                    "), expected distinct elements: each run id must be unique");
     }
     decl.values.push_back(std::move(row));
@@ -205,7 +202,7 @@ void require_distinct_variables(const std::vector<ForeachDecl>& foreach) {
 InputDecl read_input(const SourceNode& element, const SourceLocation& fallback) {
   InputDecl input;
   input.where = element.where(fallback);
-  input.text = show(element.node);
+  input.text = io::yaml_text(element.node);
   const std::string expected = "a stage name or {stage: NAME, where: {variable: value}}";
   if (element.node.IsScalar()) {
     input.stage = element.node.Scalar();
@@ -232,7 +229,7 @@ std::vector<InputDecl> read_inputs(const MapEntry& entry) {
   const YAML::Node& list = entry.value.node;
   if (list.IsNull()) return {};
   if (!list.IsSequence()) {
-    fail(entry.value_at(), "inputs must be a list of stage names or {stage: NAME, where: {...}}, not " + show(list));
+    fail(entry.value_at(), "inputs must be a list of stage names or {stage: NAME, where: {...}}, not " + io::yaml_text(list));
   }
   std::vector<InputDecl> inputs;
   for (const auto& element : list) inputs.push_back(read_input({element, entry.value.file}, entry.value_at()));
@@ -244,7 +241,7 @@ std::vector<std::string> read_sections(const MapEntry& entry) {
   const YAML::Node& list = entry.value.node;
   if (!list.IsSequence() || list.size() == 0)
     fail(entry.value_at(), "sections must be a non-empty list of config section names such as [shear, material], not " +
-                               show(list));
+                               io::yaml_text(list));
   std::vector<std::string> sections;
   for (const auto& element : list) {
     const SourceNode item{element, entry.value.file};
@@ -324,14 +321,14 @@ Resources read_resources(const MapEntry& section, const std::string& stage) {
     if (entry.key == "cpus") {
       const std::string text = scalar_text(entry.value, entry.key_at, "cpus of stage '" + stage + "'", "an integer >= 1");
       if (!all_digits(text) || text.size() > 6 || std::stoi(text) < 1)
-        fail(entry.value_at(), "cpus of stage '" + stage + "' must be an integer >= 1, not " + show(entry.value.node));
+        fail(entry.value_at(), "cpus of stage '" + stage + "' must be an integer >= 1, not " + io::yaml_text(entry.value.node));
       resources.cpus = std::stoi(text);
     } else if (entry.key == "memory") {
       const std::string text = scalar_text(entry.value, entry.key_at, "memory of stage '" + stage + "'",
                                            "a size such as 500M, 4G or 2048 (MB)");
       if (!is_slurm_memory(text))
         fail(entry.value_at(), "memory of stage '" + stage + "' must be a size such as 500M, 4G or 2048 (MB), not " +
-                                   show(entry.value.node));
+                                   io::yaml_text(entry.value.node));
       resources.memory = text;
     } else {
       const std::string text = scalar_text(entry.value, entry.key_at, "time of stage '" + stage + "'",
@@ -339,7 +336,7 @@ Resources read_resources(const MapEntry& section, const std::string& stage) {
       if (!is_slurm_time(text))
         fail(entry.value_at(), "time of stage '" + stage +
                                    "' must be a SLURM time limit (MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS), "
-                                   "not " + show(entry.value.node));
+                                   "not " + io::yaml_text(entry.value.node));
       resources.time = text;
     }
   }
@@ -355,7 +352,7 @@ StageDecl read_stage(const MapEntry& entry, const Variables& vars, const std::st
   StageDecl stage{entry.key, entry.key_at, {}, {}, {}, {YAML::Node(YAML::NodeType::Null), entry.value.file}, {}, {}, {}};
   const std::string what = "stage '" + entry.key + "'";
   if (!entry.value.node.IsMap()) {
-    fail(entry.value_at(), what + " must be a mapping with a program, not " + show(entry.value.node));
+    fail(entry.value_at(), what + " must be a mapping with a program, not " + io::yaml_text(entry.value.node));
   }
   const auto keys = map_entries(entry.value, entry.key_at, what);
   require_known_keys(keys, kStageKeys);
@@ -411,7 +408,7 @@ void require_stages_exist(const PipelineFile& file) {
 double read_tolerance(const MapEntry& entry, const std::string& quantity) {
   const std::string what = "the " + entry.key + " tolerance of '" + quantity + "'";
   const auto value = decimal_number(scalar_text(entry.value, entry.key_at, what, "a number >= 0"));
-  if (!value || *value < 0) fail(entry.value_at(), what + " must be a number >= 0, not " + show(entry.value.node));
+  if (!value || *value < 0) fail(entry.value_at(), what + " must be a number >= 0, not " + io::yaml_text(entry.value.node));
   return *value;
 }
 

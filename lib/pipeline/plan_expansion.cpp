@@ -8,6 +8,7 @@
 #include "pipeline/scalar_number.hpp"
 #include "pipeline/stage_order.hpp"
 #include "pipeline/substitution.hpp"
+#include "io/yaml_text.hpp"
 
 namespace triax::pipeline {
 namespace {
@@ -86,7 +87,7 @@ std::map<std::string, std::string> required_matrix(const InputDecl& input, const
     }
     const YAML::Node value = substitute(condition.value, variables);
     if (!value.IsScalar()) {
-      fail(condition.value_at(), "where " + condition.key + " must be a single value, not " + show(value));
+      fail(condition.value_at(), "where " + condition.key + " must be a single value, not " + io::yaml_text(value));
     }
     required[condition.key] = value.Scalar();
   }

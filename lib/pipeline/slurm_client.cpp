@@ -12,6 +12,7 @@
 #include <cstring>
 #include <set>
 #include <sstream>
+#include "core/text.hpp"
 
 namespace triax::pipeline {
 namespace {
@@ -141,7 +142,7 @@ std::map<std::string, JobState> SlurmClient::states(const std::vector<std::strin
   if (job_ids.empty()) return found;
   // Any state, so that recently ended jobs are listed too (MinJobAge).
   const CommandResult queue =
-      runner_.run({"squeue", "--noheader", "--states=all", "--format=%i|%T|%r", "--jobs=" + joined(job_ids, ",")}, "");
+      runner_.run({"squeue", "--noheader", "--states=all", "--format=%i|%T|%r", "--jobs=" + core::joined(job_ids, ",")}, "");
   if (queue.exit_code == 0) {
     std::istringstream lines(queue.out);
     for (std::string line; std::getline(lines, line);) {
@@ -183,13 +184,5 @@ void SlurmClient::cancel(const std::vector<std::string>& job_ids) {
   if (result.exit_code != 0) throw SlurmError(failure(argv, result));
 }
 
-std::string joined(const std::vector<std::string>& words, const std::string& separator) {
-  std::string text;
-  for (const std::string& word : words) {
-    if (!text.empty()) text += separator;
-    text += word;
-  }
-  return text;
-}
 
 }  // namespace triax::pipeline

@@ -67,7 +67,5 @@ class SlurmClient {
 // ..."): KEY -> VALUE.
 std::map<std::string, std::string> scontrol_fields(const std::string& line);
 
-// The words with `separator` between them ("1:2:3" for afterok lists).
-std::string joined(const std::vector<std::string>& words, const std::string& separator);
 
 }  // namespace triax::pipeline

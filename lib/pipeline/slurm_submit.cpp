@@ -13,6 +13,7 @@
 #include "io/text_file.hpp"
 #include "pipeline/lock_file.hpp"
 #include "pipeline/store_lock.hpp"
+#include "core/text.hpp"
 
 namespace triax::pipeline {
 namespace {
@@ -118,7 +119,7 @@ std::vector<std::string> sbatch_arguments(const Plan& plan, const PlannedRun& ru
   words.push_back(name);
   words.push_back("--output=" + log_pattern(plan, run, store));
   words.push_back("--chdir=" + absolute(plan.directory));
-  if (!dependency_jobs.empty()) words.push_back("--dependency=afterok:" + joined(dependency_jobs, ":"));
+  if (!dependency_jobs.empty()) words.push_back("--dependency=afterok:" + core::joined(dependency_jobs, ":"));
   words.push_back("--kill-on-invalid-dep=yes");
   if (run.resources.cpus > 0) words.push_back("--cpus-per-task=" + std::to_string(run.resources.cpus));
   if (!run.resources.memory.empty()) words.push_back("--mem=" + run.resources.memory);
@@ -309,7 +310,7 @@ int submit_pipeline(const Plan& plan, const Workspace& workspace, const std::vec
       for (const SubmittedJob& job : submission.jobs) submitted.push_back(job.job_id);
       log << "triax: " << e.what() << "\n";
       if (!submitted.empty()) {
-        log << "triax: cancelling the " << submitted.size() << " job(s) submitted so far: " << joined(submitted, " ")
+        log << "triax: cancelling the " << submitted.size() << " job(s) submitted so far: " << core::joined(submitted, " ")
             << "\n";
         try {
           slurm.cancel(submitted);

@@ -7,15 +7,11 @@
 #include "io/data_hash.hpp"
 #include "io/stage_run.hpp"
 #include "pipeline/config_diff.hpp"
+#include "core/text.hpp"
 
 namespace triax::pipeline {
 namespace {
 
-std::string joined(const std::vector<std::string>& parts, const std::string& separator) {
-  std::string text;
-  for (const std::string& part : parts) text += (text.empty() ? "" : separator) + part;
-  return text;
-}
 
 std::vector<std::string> ids_of(const std::vector<InputHash>& inputs) {
   std::vector<std::string> ids;
@@ -26,9 +22,9 @@ std::vector<std::string> ids_of(const std::vector<InputHash>& inputs) {
 }  // namespace
 
 std::string listed(const std::vector<std::string>& names, std::size_t shown) {
-  if (names.size() <= shown) return joined(names, ", ");
+  if (names.size() <= shown) return core::joined(names, ", ");
   const std::vector<std::string> first(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(shown));
-  return joined(first, ", ") + " and " + std::to_string(names.size() - shown) + " more";
+  return core::joined(first, ", ") + " and " + std::to_string(names.size() - shown) + " more";
 }
 
 bool ran_in(const Store& store, const LockEntry& entry) {
@@ -46,7 +42,7 @@ std::vector<std::string> changes_since(const LockEntry& entry, const PlannedRun&
   if (entry.config_hash != key.config_hash) {
     const std::optional<std::string> before = store.recorded_config(entry.key);
     const std::vector<std::string> keys = before ? config_changes(*before, run.config_yaml) : std::vector<std::string>{};
-    changes.push_back(keys.empty() ? "config changed" : "config changed (" + joined(keys, ", ") + ")");
+    changes.push_back(keys.empty() ? "config changed" : "config changed (" + core::joined(keys, ", ") + ")");
   }
   if (ids_of(entry.inputs) != run.inputs) {
     changes.push_back("inputs changed ([" + listed(ids_of(entry.inputs), shown) + "] -> [" + listed(run.inputs, shown) +
@@ -155,7 +151,7 @@ std::vector<RunStatus> survey(const Plan& plan, const std::vector<std::string>& 
 
 std::string describe(const RunStatus& status, bool in_full) {
   const std::string reasons =
-      joined(in_full && !status.reasons_in_full.empty() ? status.reasons_in_full : status.reasons, "; ");
+      core::joined(in_full && !status.reasons_in_full.empty() ? status.reasons_in_full : status.reasons, "; ");
   switch (status.state) {
     case RunState::fresh: return "fresh";
     case RunState::stale: return "stale: " + reasons;

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/input_error.hpp"
+#include "io/yaml_text.hpp"
 
 namespace triax::pipeline {
 
@@ -33,19 +34,9 @@ YAML::Node load_yaml_file(const std::string& path, const SourceLocation& cited_a
   }
 }
 
-std::string show(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return node.Scalar().empty() ? "\"\"" : node.Scalar();
-  YAML::Emitter out;
-  out.SetSeqFormat(YAML::Flow);
-  out.SetMapFormat(YAML::Flow);
-  out << node;
-  return out.c_str();
-}
-
 std::vector<MapEntry> map_entries(const SourceNode& map, const SourceLocation& fallback, const std::string& what) {
   if (!map.node.IsDefined() || map.node.IsNull()) return {};
-  if (!map.node.IsMap()) fail(map.where(fallback), what + " must be a mapping, not " + show(map.node));
+  if (!map.node.IsMap()) fail(map.where(fallback), what + " must be a mapping, not " + io::yaml_text(map.node));
   std::vector<MapEntry> entries;
   // yaml-cpp keeps both entries of a repeated key; the second would be
   // silently shadowed by lookups, so it is refused here.
@@ -53,7 +44,7 @@ std::vector<MapEntry> map_entries(const SourceNode& map, const SourceLocation& f
   for (const auto& pair : map.node) {
     const SourceNode key{pair.first, map.file};
     const SourceLocation key_at = key.where(map.where(fallback));
-    if (!pair.first.IsScalar()) fail(key_at, "a key of " + what + " must be a name, not " + show(pair.first));
+    if (!pair.first.IsScalar()) fail(key_at, "a key of " + what + " must be a name, not " + io::yaml_text(pair.first));
     const std::string text = pair.first.Scalar();
     const auto [first, inserted] = seen.emplace(text, key_at);
     if (!inserted) {
@@ -78,7 +69,7 @@ void require_known_keys(const std::vector<MapEntry>& entries, const std::vector<
 
 std::string scalar_text(const SourceNode& node, const SourceLocation& fallback, const std::string& what,
                         const std::string& expected) {
-  if (!node.node.IsScalar()) fail(node.where(fallback), what + " must be " + expected + ", not " + show(node.node));
+  if (!node.node.IsScalar()) fail(node.where(fallback), what + " must be " + expected + ", not " + io::yaml_text(node.node));
   return node.node.Scalar();
 }
 

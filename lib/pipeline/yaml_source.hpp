@@ -42,8 +42,6 @@ struct SourceNode {
 // error at its own line and column in that file.
 YAML::Node load_yaml_file(const std::string& path, const SourceLocation& cited_at);
 
-// The node as one line of flow YAML, for messages: 0.2, [1, 2], {a: 1}.
-std::string show(const YAML::Node& node);
 
 // One entry of a mapping: its key's text and position, and its value.
 struct MapEntry {
