@@ -43,11 +43,11 @@ $d9 << EOD
 0.001 -8.404401035570203
 EOD
 $d10 << EOD
-1e-04 1.2141338091930718
+1e-04 1.278572637540402
 0.001 1.2840918632067035
 EOD
 $d11 << EOD
-1e-04 -9.444522939016101
+1e-04 -9.646781962325061
 0.001 -10.99384522382688
 EOD
 
@@ -73,7 +73,7 @@ plot $d0 using 1:2 title "f_c = 0%, 100 kPa, 4.08 d_max" with linespoints lw 1.5
   $d4 using 1:2 title "f_c = 0%, 100 kPa, 8.02 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#2ca02c', \
   $d6 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728', \
   $d8 using 1:2 title "f_c = 0%, 100 kPa, 14.9 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#9467bd', \
-  $d10 using 1:2 title "f_c = 20%, 100 kPa, 7.96 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
+  $d10 using 1:2 title "f_c = 20%, 100 kPa, 7.95 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
 # Panel 2 of 2
 unset title
 set xlabel "inertial number I"
@@ -87,7 +87,7 @@ plot $d1 using 1:2 title "f_c = 0%, 100 kPa, 4.08 d_max" with linespoints lw 1.5
   $d5 using 1:2 title "f_c = 0%, 100 kPa, 8.02 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#2ca02c', \
   $d7 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728', \
   $d9 using 1:2 title "f_c = 0%, 100 kPa, 14.9 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#9467bd', \
-  $d11 using 1:2 title "f_c = 20%, 100 kPa, 7.96 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
+  $d11 using 1:2 title "f_c = 20%, 100 kPa, 7.95 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
 unset multiplot
 unset output
 
@@ -107,7 +107,7 @@ plot $d0 using 1:2 title "f_c = 0%, 100 kPa, 4.08 d_max" with linespoints lw 1.5
   $d4 using 1:2 title "f_c = 0%, 100 kPa, 8.02 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#2ca02c', \
   $d6 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728', \
   $d8 using 1:2 title "f_c = 0%, 100 kPa, 14.9 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#9467bd', \
-  $d10 using 1:2 title "f_c = 20%, 100 kPa, 7.96 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
+  $d10 using 1:2 title "f_c = 20%, 100 kPa, 7.95 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
 # Panel 2 of 2
 unset title
 set xlabel "inertial number I"
@@ -121,6 +121,6 @@ plot $d1 using 1:2 title "f_c = 0%, 100 kPa, 4.08 d_max" with linespoints lw 1.5
   $d5 using 1:2 title "f_c = 0%, 100 kPa, 8.02 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#2ca02c', \
   $d7 using 1:2 title "f_c = 0%, 100 kPa, 11 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#d62728', \
   $d9 using 1:2 title "f_c = 0%, 100 kPa, 14.9 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#9467bd', \
-  $d11 using 1:2 title "f_c = 20%, 100 kPa, 7.96 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
+  $d11 using 1:2 title "f_c = 20%, 100 kPa, 7.95 d_max" with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '#8c564b'
 unset multiplot
 unset output
