@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,6 +34,24 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"stage", {"core", "dem", "analysis", "protocols", "io", "fit", "report"}},
 };
 
+// The top folder of a line's `#include "folder/..."`, or "" when the line
+// is not a quoted include of a path with a folder. (Not std::regex: GCC 12
+// warns inside it at -O1 with the sanitizers, and CI builds with -Werror.)
+std::string included_folder(const std::string& line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string::npos || line[i] != '#') return "";
+  i = line.find_first_not_of(" \t", i + 1);
+  if (i == std::string::npos || line.compare(i, 7, "include") != 0) return "";
+  i = line.find_first_not_of(" \t", i + 7);
+  if (i == std::string::npos || line[i] != '"') return "";
+  const std::size_t slash = line.find('/', i + 1);
+  if (slash == std::string::npos) return "";
+  const std::string folder = line.substr(i + 1, slash - i - 1);
+  for (char c : folder)
+    if (!((c >= 'a' && c <= 'z') || c == '_')) return "";
+  return folder;
+}
+
 struct Violation {
   std::string where, included, rule;
 };
@@ -42,7 +59,6 @@ struct Violation {
 // Every forbidden include under root/lib, named relative to root.
 std::vector<Violation> violations(const fs::path& root) {
   const fs::path lib = root / "lib";
-  const std::regex include(R"re(^\s*#\s*include\s*"([a-z_]+)/)re");
   std::vector<Violation> found;
   for (const fs::directory_entry& dir : fs::directory_iterator(lib)) {
     if (!dir.is_directory()) continue;
@@ -58,9 +74,8 @@ std::vector<Violation> violations(const fs::path& root) {
       std::ifstream in(file.path());
       std::string line;
       for (int number = 1; std::getline(in, line); ++number) {
-        std::smatch m;
-        if (!std::regex_search(line, m, include)) continue;
-        const std::string target = m[1];
+        const std::string target = included_folder(line);
+        if (target.empty()) continue;
         if (target == library || allowed->second.count(target) != 0) continue;
         if (kAllowed.count(target) == 0) continue;  // not one of ours (e.g. "yaml-cpp/...")
         found.push_back({fs::relative(file.path(), root).string() + ":" + std::to_string(number), target,
@@ -73,6 +88,15 @@ std::vector<Violation> violations(const fs::path& root) {
 
 TEST(IncludeLayering, EveryIncludeInLibFollowsTheDirectionOfDependencies) {
   for (const Violation& v : violations(TRIAX_SOURCE_DIR)) ADD_FAILURE() << v.where << ": includes " << v.included << "/: " << v.rule;
+}
+
+TEST(IncludeLayering, ReadsTheFolderOfAQuotedInclude) {
+  EXPECT_EQ(included_folder("#include \"dem/system.hpp\""), "dem");
+  EXPECT_EQ(included_folder("  #  include \"io/hdf5.hpp\"  // why"), "io");
+  EXPECT_EQ(included_folder("#include <vector>"), "");
+  EXPECT_EQ(included_folder("#include \"local.hpp\""), "");
+  EXPECT_EQ(included_folder("#include \"yaml-cpp/yaml.h\""), "");
+  EXPECT_EQ(included_folder("// #include \"dem/system.hpp\""), "");
 }
 
 TEST(IncludeLayering, TheCheckFindsAForbiddenIncludeAndPassesAnAllowedOne) {
