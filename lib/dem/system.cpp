@@ -1,5 +1,7 @@
 #include "dem/system.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -11,9 +13,9 @@
 namespace triax::dem {
 namespace {
 
-// Below this many pairs or particles a loop runs on one thread: waking a
-// team costs more than the work, and on a busy machine a barrier can wait
-// a whole scheduler slice. Results do not depend on it (each element is
+// Below this many particles a step runs on one thread: waking a team
+// costs more than the work, and on a busy machine a barrier can wait a
+// whole scheduler slice. Results do not depend on it (each element is
 // computed the same way on any thread).
 constexpr std::int64_t kParallelMinimum = 1024;
 
@@ -177,13 +179,41 @@ void System::rebuild_neighbours() {
       if (gap < skin_) list.push_back(static_cast<std::int32_t>(p));
     }
   }
+  shares_.clear();  // the work per particle has changed
   particle_travel_ = 0.0;
   wall_travel_ = 0.0;
   ++rebuilds_;
 }
 
+std::vector<std::int64_t> System::balanced_shares(int count) const {
+  // Work per particle p, in instructions measured with callgrind on a
+  // dense binary packing: evaluating the pairs it owns (it is their i),
+  // summing all its pairs, and integrating it. Share 0 also sums the walls.
+  constexpr std::int64_t kOwnPair = 130, kSumPair = 17, kParticle = 150, kWallCandidate = 30;
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const ContactList& c = contacts_;
+  const auto cost = [&](std::int64_t p) {
+    const std::int64_t own = c.first_as_i[p + 1] - c.first_as_i[p];
+    const std::int64_t below = c.as_j_offset[p + 1] - c.as_j_offset[p];
+    return kOwnPair * own + kSumPair * (own + below) + kParticle;
+  };
+  std::int64_t walls = 0;
+  for (const auto& list : wall_candidates_) walls += kWallCandidate * static_cast<std::int64_t>(list.size());
+  std::int64_t total = walls;
+  for (std::int64_t p = 0; p < n; ++p) total += cost(p);
+  std::vector<std::int64_t> share(static_cast<std::size_t>(count) + 1, n);
+  share[0] = 0;
+  std::int64_t done = walls;
+  int s = 1;
+  for (std::int64_t p = 0; p < n && s < count; ++p) {
+    done += cost(p);
+    while (s < count && done * count >= total * s) share[s++] = p + 1;
+  }
+  return share;
+}
+
 template <bool Frictionless>
-void System::evaluate_pair_forces() {
+void System::evaluate_pair_forces(std::int64_t first, std::int64_t last) {
   const Vec3* x = particles_.position.data();
   const Vec3* v = particles_.velocity.data();
   const Vec3* w = particles_.angular_velocity.data();
@@ -192,9 +222,7 @@ void System::evaluate_pair_forces() {
   const double dt = dt_;
   const Pair* pairs = contacts_.pairs().data();
   ContactList& c = contacts_;
-  const auto m = static_cast<std::int64_t>(c.size());
-#pragma omp parallel for schedule(static) if (m >= kParallelMinimum)
-  for (std::int64_t k = 0; k < m; ++k) {
+  for (std::int64_t k = first; k < last; ++k) {
     const std::int32_t i = pairs[k].i, j = pairs[k].j;
     const Vec3 branch = x[j] - x[i];
     const double dist2 = branch.squaredNorm();
@@ -228,13 +256,11 @@ void System::evaluate_pair_forces() {
 }
 
 template <bool Frictionless>
-void System::gather_forces() {
+void System::gather_forces(std::int64_t first, std::int64_t last) {
   const ContactList& c = contacts_;
   const Vec3* fj = c.force_on_j.data();
   const ContactList::TorqueTerms* tt = c.torque_terms.data();
-  const auto n = static_cast<std::int64_t>(particles_.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimum)
-  for (std::int64_t p = 0; p < n; ++p) {
+  for (std::int64_t p = first; p < last; ++p) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     // Partners below p (p is the pair's j), then above (p is its i).
     for (std::int64_t e = c.as_j_offset[p]; e < c.as_j_offset[p + 1]; ++e) {
@@ -251,21 +277,17 @@ void System::gather_forces() {
   }
 }
 
-void System::evaluate_wall_forces() {
-  // Sequential, walls in order and particles ascending: fixed summation
-  // order for the wall totals and for particles touching two walls.
+void System::measure_wall_forces() {
+  // Walls in order and particles ascending: a fixed summation order for the
+  // wall totals. apply_wall_forces adds the same forces to the particles.
   for (int w = 0; w < kWallCount; ++w) {
-    const int a = wall_axis(w);
-    const double s = wall_inward_sign(w);
     double total = 0.0, k_total = 0.0;
     int count = 0;
     for (const std::int32_t p : wall_candidates_[w]) {
       const double overlap = wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
       if (overlap <= 0.0) continue;
       const double kn = wall_contact_stiffness(p);
-      const double fn = normal_force(kn, overlap);
-      force_[p][a] += s * fn;
-      total += fn;
+      total += normal_force(kn, overlap);
       k_total += kn;
       ++count;
     }
@@ -275,17 +297,32 @@ void System::evaluate_wall_forces() {
   }
 }
 
+void System::apply_wall_forces(std::int64_t first, std::int64_t last) {
+  // Walls in order, so a particle touching two walls adds them in one order.
+  for (int w = 0; w < kWallCount; ++w) {
+    const int a = wall_axis(w);
+    const double s = wall_inward_sign(w);
+    const std::vector<std::int32_t>& list = wall_candidates_[w];
+    // The candidates are ascending: this share's are one run.
+    const auto begin = std::lower_bound(list.begin(), list.end(), first);
+    const auto end = std::lower_bound(begin, list.end(), last);
+    for (auto it = begin; it != end; ++it) {
+      const std::int32_t p = *it;
+      const double overlap = wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
+      if (overlap > 0.0) force_[p][a] += s * normal_force(wall_contact_stiffness(p), overlap);
+    }
+  }
+}
+
 template <bool Frictionless>
-void System::integrate() {
-  const auto n = static_cast<std::int64_t>(particles_.size());
+double System::integrate(std::int64_t first, std::int64_t last) {
   const double alpha = material_.damping;
   const double dt = dt_;
   Vec3* x = particles_.position.data();
   Vec3* v = particles_.velocity.data();
   Vec3* w = particles_.angular_velocity.data();
   double max_speed2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_speed2) if (n >= kParallelMinimum)
-  for (std::int64_t p = 0; p < n; ++p) {
+  for (std::int64_t p = first; p < last; ++p) {
     const double im = inv_mass_[p] * dt, ii = inv_inertia_[p] * dt;
     for (int d = 0; d < 3; ++d) {
       v[p][d] += damped(force_[p][d], v[p][d], alpha) * im;
@@ -295,8 +332,40 @@ void System::integrate() {
     x[p] += v[p] * dt;
     max_speed2 = std::max(max_speed2, v[p].squaredNorm());
   }
+  return max_speed2;
+}
+
+template <bool Frictionless>
+void System::advance_particles() {
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
+  if (shares_.size() != static_cast<std::size_t>(threads) + 1) shares_ = balanced_shares(threads);
+  const std::int64_t* share = shares_.data();
+  const std::int64_t* first_pair = contacts_.first_as_i.data();
+  double max_speed2 = 0.0;
+  // One team per step and one barrier, between the pair forces and the
+  // sums. Each thread evaluates the pairs whose i is in its share of the
+  // particles, then sums, adds the walls to and moves that share: the
+  // pairs a particle sums were mostly written by its own thread, and the
+  // shares are balanced by measured work (balanced_shares). The wall
+  // totals are summed by thread 0 before the positions move. A smaller
+  // team than asked for takes every team-th share; nothing depends on the
+  // split.
+#pragma omp parallel num_threads(threads) reduction(max : max_speed2)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    if (t == 0) measure_wall_forces();
+    for (int s = t; s < threads; s += team)
+      evaluate_pair_forces<Frictionless>(first_pair[share[s]], first_pair[share[s + 1]]);
+#pragma omp barrier
+    for (int s = t; s < threads; s += team) {
+      gather_forces<Frictionless>(share[s], share[s + 1]);
+      apply_wall_forces(share[s], share[s + 1]);
+      max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));
+    }
+  }
   max_speed_ = std::sqrt(max_speed2);
-  particle_travel_ += max_speed_ * dt;
+  particle_travel_ += max_speed_ * dt_;
 }
 
 void System::update_servos() {
@@ -328,17 +397,10 @@ void System::move_walls() {
 
 void System::step() {
   if (skin_used_up()) rebuild_neighbours();
-  if (material_.friction == 0.0) {
-    evaluate_pair_forces<true>();
-    gather_forces<true>();
-    evaluate_wall_forces();
-    integrate<true>();
-  } else {
-    evaluate_pair_forces<false>();
-    gather_forces<false>();
-    evaluate_wall_forces();
-    integrate<false>();
-  }
+  if (material_.friction == 0.0)
+    advance_particles<true>();
+  else
+    advance_particles<false>();
   update_servos();
   move_walls();
   time_ += dt_;

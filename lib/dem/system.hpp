@@ -75,13 +75,21 @@ class System {
   void rebuild_neighbours();
   // At friction 0 the tangential law, the torques and the spins drop out
   // (the same bits, a fraction of the work).
+  // Pair forces, then each particle's sums, wall forces and motion, in
+  // one parallel region per step; the parts below work on ranges of pairs
+  // or particles.
   template <bool Frictionless>
-  void evaluate_pair_forces();
+  void advance_particles();
   template <bool Frictionless>
-  void gather_forces();
-  void evaluate_wall_forces();
+  void evaluate_pair_forces(std::int64_t first, std::int64_t last);
   template <bool Frictionless>
-  void integrate();
+  void gather_forces(std::int64_t first, std::int64_t last);
+  void measure_wall_forces();  // the walls' totals only
+  void apply_wall_forces(std::int64_t first, std::int64_t last);
+  template <bool Frictionless>
+  double integrate(std::int64_t first, std::int64_t last);  // returns max |v|^2
+  // Particle ranges [s[t], s[t+1]) of about equal work for `count` threads.
+  std::vector<std::int64_t> balanced_shares(int count) const;
   void update_servos();
   void move_walls();
 
@@ -93,7 +101,8 @@ class System {
 
   std::vector<double> inv_mass_, inv_inertia_, stiffness_;
   std::vector<Vec3> force_, torque_;
-  std::vector<std::int32_t> wall_candidates_[kWallCount];
+  std::vector<std::int32_t> wall_candidates_[kWallCount];  // ascending
+  std::vector<std::int64_t> shares_;  // balanced_shares, until the next rebuild
 
   double dt_ = 0.0, dt_critical_ = 0.0, skin_ = 0.0;
   double time_ = 0.0;

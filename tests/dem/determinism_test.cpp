@@ -61,10 +61,13 @@ std::vector<char> run_with_threads(int threads, int steps) {
   return bytes(s);
 }
 
-TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalBytes) {
+TEST(Determinism, OneTwoThreeAndEightThreadsGiveIdenticalBytes) {
+  // Eight threads on this machine's cores: more shares of the particles
+  // than cores, some of them small.
   const auto one = run_with_threads(1, 1000);
   EXPECT_EQ(one, run_with_threads(2, 1000));
   EXPECT_EQ(one, run_with_threads(3, 1000));
+  EXPECT_EQ(one, run_with_threads(8, 1000));
 }
 
 TEST(Determinism, RestartedStateContinuesBitwise) {
