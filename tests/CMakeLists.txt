@@ -16,6 +16,8 @@ endfunction()
 triax_test(structure_test SOURCES structure/include_layering_test.cpp)
 target_compile_definitions(structure_test PRIVATE TRIAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+triax_test(core_test LIBS triax_core SOURCES core/process_test.cpp)
+
 triax_test(dem_test LIBS triax_dem SOURCES
   dem/contact_law_test.cpp
   dem/step_forces_test.cpp

@@ -1,15 +1,13 @@
 #include "pipeline/launcher.hpp"
 
-#include <fcntl.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <ctime>
 #include <stdexcept>
+
+#include "core/process.hpp"
 
 namespace triax::pipeline {
 namespace {
@@ -21,30 +19,6 @@ sigset_t runner_signals() {
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGCHLD);
   return set;
-}
-
-// In the child between fork and exec: async-signal-safe calls only.
-[[noreturn]] void exec_child(const Command& command, char* const* argv, pid_t runner) {
-  sigset_t none;
-  sigemptyset(&none);
-  sigprocmask(SIG_SETMASK, &none, nullptr);
-  prctl(PR_SET_PDEATHSIG, SIGTERM);
-  if (getppid() != runner) _exit(127);  // the runner died before prctl took effect
-  const int log = open(command.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  const int null = open("/dev/null", O_RDONLY | O_CLOEXEC);
-  if (log < 0 || null < 0 || dup2(null, 0) < 0 || dup2(log, 1) < 0 || dup2(log, 2) < 0) _exit(127);
-  if (chdir(command.working_directory.c_str()) != 0) {
-    const char message[] = "triax: cannot enter the run directory\n";
-    (void)!write(2, message, sizeof message - 1);
-    _exit(127);
-  }
-  execv(command.program.c_str(), argv);
-  const char message[] = "triax: cannot execute the program: ";
-  (void)!write(2, message, sizeof message - 1);
-  const char* reason = strerror(errno);
-  (void)!write(2, reason, strlen(reason));
-  (void)!write(2, "\n", 1);
-  _exit(127);
 }
 
 }  // namespace
@@ -71,15 +45,14 @@ ProcessLauncher::~ProcessLauncher() {
 }
 
 int ProcessLauncher::start(const Command& command) {
-  std::vector<std::string> words = {command.program};
-  words.insert(words.end(), command.arguments.begin(), command.arguments.end());
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-  const pid_t runner = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("cannot start " + command.program + ": fork: " + std::strerror(errno));
-  if (pid == 0) exec_child(command, argv.data(), runner);
+  core::ChildSetup setup;
+  setup.program = command.program;
+  setup.arguments = command.arguments;
+  setup.working_directory = command.working_directory;
+  setup.directory_role = "the run directory";
+  setup.parent_death_signal = SIGTERM;
+  setup.output_path = command.log_path;
+  const pid_t pid = core::spawn(setup, -1, -1, -1);
   children_.push_back(pid);
   return pid;
 }
@@ -110,14 +83,8 @@ std::optional<ProcessExit> ProcessLauncher::wait() {
       const pid_t got = waitpid(pid, &status, WNOHANG);
       if (got != pid) continue;
       children_.erase(std::find(children_.begin(), children_.end(), pid));
-      ProcessExit exit{pid, 0, ""};
-      if (WIFSIGNALED(status)) {
-        exit.exit_code = 128 + WTERMSIG(status);
-        exit.how = "killed by signal " + std::to_string(WTERMSIG(status));
-      } else {
-        exit.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-        exit.how = "exit " + std::to_string(exit.exit_code);
-      }
+      const core::ChildExit ended = core::child_exit(status);
+      ProcessExit exit{pid, ended.exit_code, ended.how};
       // The stop may have been sent just after the check above.
       if (exit.exit_code != 0 && stop_pending()) {
         ended_.push_back(exit);

@@ -1,12 +1,11 @@
 #include "pipeline/program_lookup.hpp"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 
 #include "core/input_error.hpp"
 #include "core/hash.hpp"
+#include "core/process.hpp"
 
 namespace triax::pipeline {
 
@@ -19,16 +18,8 @@ ProgramLookup ProgramLookup::beside_executable_then_path() {
   std::error_code error;
   const fs::path self = fs::read_symlink("/proc/self/exe", error);
   if (!error) directories.push_back(self.parent_path().string());
-  if (const char* path = std::getenv("PATH")) {
-    const std::string entries = path;
-    std::size_t start = 0;
-    while (start <= entries.size()) {
-      const std::size_t end = std::min(entries.find(':', start), entries.size());
-      // An empty entry means the current directory (POSIX).
-      directories.push_back(end > start ? entries.substr(start, end - start) : ".");
-      start = end + 1;
-    }
-  }
+  if (std::getenv("PATH") != nullptr)
+    for (std::string& directory : core::path_directories()) directories.push_back(std::move(directory));
   return ProgramLookup(std::move(directories));
 }
 
@@ -38,8 +29,7 @@ std::string ProgramLookup::find(const std::string& name) const {
   for (const std::string& directory : directories_) {
     const fs::path candidate = fs::path(directory) / name;
     std::error_code error;
-    if (fs::is_regular_file(candidate, error) && ::access(candidate.c_str(), X_OK) == 0)
-      return fs::absolute(candidate, error).lexically_normal().string();
+    if (core::is_executable(candidate.string())) return fs::absolute(candidate, error).lexically_normal().string();
   }
   std::string looked;
   for (const std::string& directory : directories_) looked += (looked.empty() ? "" : ", ") + directory;

@@ -1,17 +1,11 @@
 #include "pipeline/slurm_client.hpp"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
 #include <set>
 #include <sstream>
+
+#include "core/process.hpp"
 #include "core/text.hpp"
 
 namespace triax::pipeline {
@@ -36,72 +30,12 @@ std::string failure(const std::vector<std::string>& argv, const CommandResult& r
 
 CommandResult ProcessCommandRunner::run(const std::vector<std::string>& argv, const std::string& input) {
   if (argv.empty()) throw std::invalid_argument("ProcessCommandRunner::run: no command");
-  int in[2], out[2], err[2];
-  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0)
-    throw std::runtime_error("cannot run " + argv.front() + ": pipe: " + std::strerror(errno));
-  std::vector<std::string> words = argv;
-  std::vector<char*> args;
-  for (std::string& word : words) args.push_back(word.data());
-  args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("cannot run " + argv.front() + ": fork: " + std::strerror(errno));
-  if (pid == 0) {
-    // Async-signal-safe calls only (and execvp).
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    if (dup2(in[0], 0) < 0 || dup2(out[1], 1) < 0 || dup2(err[1], 2) < 0) _exit(127);
-    execvp(args[0], args.data());
-    const char message[] = "cannot execute: ";
-    (void)!write(2, message, sizeof message - 1);
-    const char* reason = strerror(errno);
-    (void)!write(2, reason, strlen(reason));
-    _exit(127);
-  }
-  close(in[0]);
-  close(out[1]);
-  close(err[1]);
-  // The input is small (a job script); a child that exits without reading
-  // it must not kill us with SIGPIPE.
-  struct sigaction ignore {}, saved {};
-  ignore.sa_handler = SIG_IGN;
-  sigaction(SIGPIPE, &ignore, &saved);
-  std::size_t written = 0;
-  while (written < input.size()) {
-    const ssize_t n = write(in[1], input.data() + written, input.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    written += static_cast<std::size_t>(n);
-  }
-  close(in[1]);
-  sigaction(SIGPIPE, &saved, nullptr);
-  CommandResult result;
-  pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
-  std::string* sinks[2] = {&result.out, &result.err};
-  int open_fds = 2;
-  while (open_fds > 0) {
-    if (poll(fds, 2, -1) < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (int k = 0; k < 2; ++k) {
-      if (fds[k].fd < 0 || fds[k].revents == 0) continue;
-      char buffer[4096];
-      const ssize_t n = read(fds[k].fd, buffer, sizeof buffer);
-      if (n > 0) {
-        sinks[k]->append(buffer, static_cast<std::size_t>(n));
-      } else if (n == 0 || errno != EINTR) {
-        close(fds[k].fd);
-        fds[k].fd = -1;
-        --open_fds;
-      }
-    }
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  return result;
+  core::ChildSetup setup;
+  setup.program = argv.front();
+  setup.arguments.assign(argv.begin() + 1, argv.end());
+  setup.search_path = true;
+  const core::CapturedRun run = core::run_captured(setup, input, false);
+  return CommandResult{run.exit.exit_code, run.out, run.err};
 }
 
 bool is_live(const std::string& state) {

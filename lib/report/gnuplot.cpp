@@ -1,11 +1,5 @@
 #include "report/gnuplot.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -18,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/process.hpp"
 #include "io/text_file.hpp"
 
 namespace triax::report {
@@ -358,108 +353,22 @@ std::size_t legend_margin(const Figure& figure) {
   return longest == 0 ? 4 : std::clamp<std::size_t>(longest + 10, 14, 50);
 }
 
-bool is_executable(const std::string& path) {
-  struct stat info;
-  return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) && ::access(path.c_str(), X_OK) == 0;
-}
-
-// `name` looked up in $PATH like a shell does (an empty entry is the
-// current directory).
-std::optional<std::string> search_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  const std::string entries = path ? path : "/usr/local/bin:/usr/bin:/bin";
-  std::size_t begin = 0;
-  for (;;) {
-    const std::size_t end = std::min(entries.find(':', begin), entries.size());
-    const std::string folder = entries.substr(begin, end - begin);
-    const std::string candidate = (folder.empty() ? std::string(".") : folder) + "/" + name;
-    if (is_executable(candidate)) return candidate;
-    if (end == entries.size()) return std::nullopt;
-    begin = end + 1;
-  }
-}
-
-// In the child between fork and exec: async-signal-safe calls only.
-[[noreturn]] void exec_child(const char* program, char* const* argv, const char* dir, int output, int input) {
-  sigset_t none;
-  sigemptyset(&none);
-  sigprocmask(SIG_SETMASK, &none, nullptr);
-  if (dup2(input, 0) < 0 || dup2(output, 1) < 0 || dup2(output, 2) < 0) _exit(127);
-  if (chdir(dir) != 0) {
-    const char message[] = "triax: cannot enter the figure directory\n";
-    (void)!write(2, message, sizeof message - 1);
-    _exit(127);
-  }
-  execv(program, argv);
-  const char message[] = "triax: cannot execute the program: ";
-  (void)!write(2, message, sizeof message - 1);
-  const char* reason = strerror(errno);
-  (void)!write(2, reason, strlen(reason));
-  (void)!write(2, "\n", 1);
-  _exit(127);
-}
-
 struct ProgramExit {
   bool success = false;
   std::string how;     // "exit 1", "killed by signal 9"
   std::string output;  // stdout and stderr, interleaved as written
 };
 
-// Runs program with `arguments` in `dir` (stdin /dev/null, stdout and
-// stderr into one pipe) and waits for it. Every descriptor opened here is
-// close-on-exec, so no other child inherits them.
+// Runs program with `arguments` in `dir` (stdin empty, stdout and stderr
+// into one pipe) and waits for it.
 ProgramExit run_program(const std::string& program, const std::vector<std::string>& arguments, const fs::path& dir) {
-  std::vector<std::string> words = {program};
-  words.insert(words.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-  const std::string where = dir.string();
-
-  int pipe_ends[2];
-  if (::pipe2(pipe_ends, O_CLOEXEC) != 0)
-    throw std::runtime_error("cannot start " + program + ": pipe: " + std::strerror(errno));
-  const int null = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-  if (null < 0) {
-    const int error = errno;
-    ::close(pipe_ends[0]);
-    ::close(pipe_ends[1]);
-    throw std::runtime_error("cannot start " + program + ": /dev/null: " + std::strerror(error));
-  }
-  const pid_t pid = ::fork();
-  if (pid == 0) exec_child(argv[0], argv.data(), where.c_str(), pipe_ends[1], null);
-  const int fork_error = errno;
-  ::close(pipe_ends[1]);
-  ::close(null);
-  if (pid < 0) {
-    ::close(pipe_ends[0]);
-    throw std::runtime_error("cannot start " + program + ": fork: " + std::strerror(fork_error));
-  }
-
-  ProgramExit exit;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t got = ::read(pipe_ends[0], buffer, sizeof buffer);
-    if (got > 0) {
-      const std::size_t room = kOutputLimit - std::min(kOutputLimit, exit.output.size());
-      exit.output.append(buffer, std::min(room, static_cast<std::size_t>(got)));
-    } else if (got == 0 || errno != EINTR) {
-      break;
-    }
-  }
-  ::close(pipe_ends[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("cannot wait for " + program + ": " + std::strerror(errno));
-  }
-  if (WIFSIGNALED(status)) {
-    exit.how = "killed by signal " + std::to_string(WTERMSIG(status));
-  } else {
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-    exit.success = code == 0;
-    exit.how = "exit " + std::to_string(code);
-  }
-  return exit;
+  core::ChildSetup setup;
+  setup.program = program;
+  setup.arguments = arguments;
+  setup.working_directory = dir.string();
+  setup.directory_role = "the figure directory";
+  const core::CapturedRun run = core::run_captured(setup, "", true, kOutputLimit);
+  return ProgramExit{run.exit.exit_code == 0, run.exit.how, run.out};
 }
 
 std::string output_tail(const std::string& output) {
@@ -506,15 +415,15 @@ std::string find_gnuplot() {
   if (variable != nullptr && *variable != '\0') {
     const std::string given = variable;
     const std::optional<std::string> found =
-        given.find('/') == std::string::npos ? search_path(given)
-                                             : (is_executable(given) ? std::optional<std::string>(given) : std::nullopt);
+        given.find('/') == std::string::npos ? core::find_on_path(given)
+                                             : (core::is_executable(given) ? std::optional<std::string>(given) : std::nullopt);
     if (!found)
       throw std::runtime_error("TRIAX_GNUPLOT=" + given +
                                " is not an executable file: point it at gnuplot, or unset it to use gnuplot from "
                                "PATH (Debian: apt-get install gnuplot-nox)");
     return *found;
   }
-  if (const std::optional<std::string> found = search_path("gnuplot")) return *found;
+  if (const std::optional<std::string> found = core::find_on_path("gnuplot")) return *found;
   throw std::runtime_error(
       "gnuplot is not on PATH; the report's figures need it: apt-get install gnuplot-nox (or set TRIAX_GNUPLOT to "
       "its path)");
@@ -536,7 +445,7 @@ void draw(const Figure& figure, const fs::path& dir, const std::string& gnuplot)
   // name another file.
   std::string program = gnuplot;
   if (program.find('/') == std::string::npos) {
-    const std::optional<std::string> found = search_path(program);
+    const std::optional<std::string> found = core::find_on_path(program);
     if (!found) throw std::runtime_error(gnuplot + " is not on PATH: apt-get install gnuplot-nox");
     program = *found;
   }
