@@ -65,6 +65,10 @@ triax_test(report_test LIBS triax_report SOURCES
   report/study_figures_test.cpp
 )
 
+triax_test(protocols_test LIBS triax_protocols SOURCES
+  protocols/settings_error_test.cpp
+)
+
 triax_test(stage_test LIBS triax_stage SOURCES
   stages/consolidate_test.cpp
   stages/micro_stage_test.cpp
@@ -73,6 +77,7 @@ triax_test(stage_test LIBS triax_stage SOURCES
   stages/bench_test.cpp
   stages/pack_specimen_test.cpp
   stages/output_safety_test.cpp
+  stages/settings_keys_test.cpp
   stages/shear_test.cpp
   stages/stage_options_test.cpp
 )

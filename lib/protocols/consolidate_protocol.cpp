@@ -10,6 +10,7 @@
 #include "analysis/rattlers.hpp"
 #include "core/input_error.hpp"
 #include "dem/measurements.hpp"
+#include "protocols/settings_error.hpp"
 
 namespace triax::protocols {
 namespace {
@@ -68,40 +69,35 @@ const std::vector<std::string>& consolidation_units() {
 }
 
 void validate(const ConsolidationSettings& s) {
-  const std::string key = "consolidate.pressures_kpa";
-  if (s.pressures.empty()) throw InputError(key + " is empty: at least one confining pressure is needed");
+  if (s.pressures.empty()) throw SettingsError("pressures", "is empty: at least one confining pressure is needed");
   std::set<std::string> names;
   for (std::size_t k = 0; k < s.pressures.size(); ++k) {
     const double p = s.pressures[k];
-    const std::string element = key + "[" + std::to_string(k) + "] = " + number_text(p / 1e3);
+    const std::string element = "element " + std::to_string(k) + " (" + number_text(p / 1e3) + " kPa)";
     if (!(std::isfinite(p) && p > 0 && p <= 1e12))
-      throw InputError(element + " is outside the allowed range (0, 1e9] kPa");
+      throw SettingsError("pressures", element + " is outside the allowed range (0, 1e9] kPa");
     if (k > 0 && !(p > s.pressures[k - 1]))
-      throw InputError(key + " must be strictly increasing: element " + std::to_string(k) + " (" +
-                       number_text(p / 1e3) + ") is not above element " + std::to_string(k - 1) + " (" +
-                       number_text(s.pressures[k - 1] / 1e3) + ")");
+      throw SettingsError("pressures", "must be strictly increasing: " + element + " is not above element " +
+                                           std::to_string(k - 1) + " (" + number_text(s.pressures[k - 1] / 1e3) +
+                                           " kPa)");
     if (std::llround(p) < 1)
-      throw InputError(element + " is below 0.0005 kPa: the state names are whole numbers of Pa");
+      throw SettingsError("pressures", element + " is below 0.0005 kPa: the state names are whole numbers of Pa");
     if (!names.insert(consolidated_state_name(p)).second)
-      throw InputError(element + " rounds to the same whole number of Pa (" + consolidated_state_name(p) +
-                       ") as another pressure: the states would share a name");
+      throw SettingsError("pressures", element + " rounds to the same whole number of Pa (" +
+                                           consolidated_state_name(p) + ") as another: the states would share a name");
   }
   const auto in_open_unit = [](double v) { return v > 0 && v < 1; };
-  if (!(s.friction >= 0 && std::isfinite(s.friction)))
-    throw InputError("material.friction = " + number_text(s.friction) + " is outside the allowed range [0, inf)");
-  if (!in_open_unit(s.unbalanced_limit))
-    throw InputError("consolidate.unbalanced_ratio_limit = " + number_text(s.unbalanced_limit) +
-                     " is outside the allowed range (0, 1)");
-  if (!in_open_unit(s.stress_tolerance))
-    throw InputError("consolidate.stress_tolerance = " + number_text(s.stress_tolerance) +
-                     " is outside the allowed range (0, 1)");
-  if (!(s.gain_factor > 0 && s.gain_factor <= 1))
-    throw InputError("consolidate.servo_gain = " + number_text(s.gain_factor) + " is outside the allowed range (0, 1]");
-  if (s.max_steps_per_pressure < 1)
-    throw InputError("consolidate.max_steps_per_pressure = 0 is outside the allowed range [1, 1e12]");
-  if (s.check_interval < 1) throw std::invalid_argument("ConsolidationSettings: check_interval must be at least 1");
+  const auto outside = [](double v, const char* range) {
+    return number_text(v) + " is outside the allowed range " + range;
+  };
+  if (!(s.friction >= 0 && std::isfinite(s.friction))) throw SettingsError("friction", outside(s.friction, "[0, inf)"));
+  if (!in_open_unit(s.unbalanced_limit)) throw SettingsError("unbalanced_limit", outside(s.unbalanced_limit, "(0, 1)"));
+  if (!in_open_unit(s.stress_tolerance)) throw SettingsError("stress_tolerance", outside(s.stress_tolerance, "(0, 1)"));
+  if (!(s.gain_factor > 0 && s.gain_factor <= 1)) throw SettingsError("gain_factor", outside(s.gain_factor, "(0, 1]"));
+  if (s.max_steps_per_pressure < 1) throw SettingsError("max_steps_per_pressure", "0 is outside the allowed range [1, 1e12]");
+  if (s.check_interval < 1) throw SettingsError("check_interval", "must be at least 1");
   if (!(s.max_wall_travel_per_step > 0 && std::isfinite(s.max_wall_travel_per_step)))
-    throw std::invalid_argument("ConsolidationSettings: max_wall_travel_per_step must be positive");
+    throw SettingsError("max_wall_travel_per_step", "must be in (0, inf)");
 }
 
 ConsolidationProtocol::ConsolidationProtocol(const dem::SystemState& start, const ConsolidationSettings& settings)

@@ -55,8 +55,8 @@ struct ConsolidationSettings {
   double max_wall_travel_per_step = 1e-3;      // servo speed cap, fraction of r_min per step
 };
 
-// InputError naming the config key (consolidate.*, material.friction) and
-// the allowed range.
+// SettingsError naming the field and the allowed range (the stage names
+// the key it was read from).
 void validate(const ConsolidationSettings& settings);
 
 // The name of the state kept at `pressure` (Pa): the pressure rounded to a

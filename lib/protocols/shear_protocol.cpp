@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "analysis/subnetworks.hpp"
+#include "protocols/settings_error.hpp"
 #include "dem/measurements.hpp"
 
 namespace triax::protocols {
@@ -90,8 +91,8 @@ constexpr const char* kProtocol = "shear";
 constexpr const char* kPeak = "peak";
 const std::string kStrainOf = "axial_strain_of_";
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("shear settings: " + what);
+void require(bool ok, const char* field, const std::string& what) {
+  if (!ok) throw SettingsError(field, what);
 }
 
 double min_radius(const dem::ParticleSet& ps) {
@@ -101,19 +102,19 @@ double min_radius(const dem::ParticleSet& ps) {
 }  // namespace
 
 void validate(const ShearSettings& s) {
-  require(s.confining_pressure > 0 && std::isfinite(s.confining_pressure), "confining pressure must be in (0, inf) Pa");
-  require(s.strain_rate > 0 && std::isfinite(s.strain_rate), "strain rate must be in (0, inf) 1/s");
-  require(s.inertial_number >= 0 && s.inertial_number <= 1, "inertial number must be in [0, 1] (0: the strain rate)");
-  require(s.final_axial_strain > 0 && s.final_axial_strain <= 0.9, "final axial strain must be in (0, 0.9]");
-  require(s.record_interval_strain > 0 && s.record_interval_strain <= s.final_axial_strain,
-          "record interval must be in (0, final axial strain]");
+  require(s.confining_pressure > 0 && std::isfinite(s.confining_pressure), "confining_pressure", "must be in (0, inf) Pa");
+  require(s.strain_rate > 0 && std::isfinite(s.strain_rate), "strain_rate", "must be in (0, inf) 1/s");
+  require(s.inertial_number >= 0 && s.inertial_number <= 1, "inertial_number", "must be in [0, 1] (0: the strain rate)");
+  require(s.final_axial_strain > 0 && s.final_axial_strain <= 0.9, "final_axial_strain", "must be in (0, 0.9]");
+  require(s.record_interval_strain > 0 && s.record_interval_strain <= s.final_axial_strain, "record_interval_strain",
+          "must be in (0, final axial strain]");
   for (std::size_t k = 0; k < s.state_strains.size(); ++k) {
-    require(s.state_strains[k] > 0 && s.state_strains[k] <= s.final_axial_strain,
-            "state strains must be in (0, final axial strain]");
-    require(k == 0 || s.state_strains[k] > s.state_strains[k - 1], "state strains must be strictly increasing");
+    require(s.state_strains[k] > 0 && s.state_strains[k] <= s.final_axial_strain, "state_strains",
+            "must be in (0, final axial strain]");
+    require(k == 0 || s.state_strains[k] > s.state_strains[k - 1], "state_strains", "must be strictly increasing");
   }
-  require(s.servo_gain > 0 && s.servo_gain <= 1, "servo gain must be in (0, 1]");
-  require(s.servo_max_wall_travel > 0 && s.servo_max_wall_travel <= 1, "servo wall travel cap must be in (0, 1]");
+  require(s.servo_gain > 0 && s.servo_gain <= 1, "servo_gain", "must be in (0, 1]");
+  require(s.servo_max_wall_travel > 0 && s.servo_max_wall_travel <= 1, "servo_max_wall_travel", "must be in (0, 1]");
 }
 
 std::string state_name_for_strain(double strain) {
@@ -205,7 +206,7 @@ void ShearProtocol::derive_schedule() {
   const double strain_per_step = settings_.strain_rate * system_->timestep();
   const auto steps_for = [&](double strain) {
     const double n = std::round(strain / strain_per_step);
-    if (!(n < 9.0e15)) throw std::invalid_argument("shear: more than 9e15 steps; raise the strain rate");
+    if (!(n < 9.0e15)) throw SettingsError("strain_rate", "needs more than 9e15 steps to the final strain; raise it");
     return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(n));
   };
   total_steps_ = steps_for(settings_.final_axial_strain);
@@ -235,7 +236,7 @@ void ShearProtocol::derive_inertial_scales() {
   diameter_ = fractions > 0 ? d / fractions : 0.0;
   density_ = system_->material().density * system_->numerics().density_scale;
   if (settings_.inertial_number > 0) {
-    if (!(diameter_ > 0)) throw std::invalid_argument("shear: an inertial number needs particles (no diameter)");
+    if (!(diameter_ > 0)) throw SettingsError("inertial_number", "needs particles to set the rate (the specimen has none)");
     settings_.strain_rate = settings_.inertial_number * std::sqrt(settings_.confining_pressure / density_) / diameter_;
   }
 }

@@ -38,8 +38,8 @@ struct ShearSettings {
   double servo_max_wall_travel = 1e-3;  // lateral walls' speed cap, r_min per step
 };
 
-// std::invalid_argument naming the field when out of range (the stage
-// refuses bad config values first, with the key's name).
+// SettingsError naming the field when out of range (the stage names the
+// key it was read from).
 void validate(const ShearSettings& settings);
 
 // The study's Table 4: the strain rate (1/s) from each confining pressure

@@ -15,6 +15,7 @@
 #include "dem/measurements.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/config.hpp"
+#include "stage/settings_keys.hpp"
 #include "io/engine_config.hpp"
 #include "io/program.hpp"
 #include "io/stage_run.hpp"
@@ -95,7 +96,14 @@ int run_consolidate_stage(const StageOptions& options) {
   const dem::Numerics numerics = io::read_numerics(config);
   const protocols::ConsolidationSettings settings = read_settings(config, material.friction);
   config.require_all_used(other_sections({"consolidate"}));
-  protocols::validate(settings);
+  // The keys read_settings took each field from.
+  static const KeyOfField keys = {{"pressures", "consolidate.pressures_kpa"},
+                                  {"friction", "material.friction"},
+                                  {"unbalanced_limit", "consolidate.unbalanced_ratio_limit"},
+                                  {"stress_tolerance", "consolidate.stress_tolerance"},
+                                  {"gain_factor", "consolidate.servo_gain"},
+                                  {"max_steps_per_pressure", "consolidate.max_steps_per_pressure"}};
+  with_keys(keys, config.source(), [&] { protocols::validate(settings); });
 
   // The input: a specimen state at "/" (read_state names the file if not).
   dem::SystemState start = io::read_state(in_path, "/");

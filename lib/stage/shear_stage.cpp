@@ -24,6 +24,7 @@
 #include "io/stop_signal.hpp"
 #include "protocols/shear_protocol.hpp"
 #include "stage/checkpointed_run.hpp"
+#include "stage/settings_keys.hpp"
 
 namespace triax::stage {
 namespace {
@@ -163,11 +164,16 @@ int run_shear_stage(const StageOptions& options) {
       << " (within 1e-9 relative); the file holds " << list_kpa(offered);
     throw InputError(m.str());
   }
-  try {
-    protocols::validate(settings);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string(e.what()) + " (shear.* keys)");
-  }
+  // The keys each field was read from above.
+  static const KeyOfField keys = {{"confining_pressure", kPressureKey},
+                                  {"strain_rate", "shear.strain_rate_per_s"},
+                                  {"inertial_number", "shear.inertial_number"},
+                                  {"final_axial_strain", "shear.final_axial_strain"},
+                                  {"record_interval_strain", "shear.record_interval_strain"},
+                                  {"state_strains", "shear.state_strains"},
+                                  {"servo_gain", "shear.servo_gain"},
+                                  {"servo_max_wall_travel", "shear.servo_max_wall_travel"}};
+  with_keys(keys, config.source(), [&] { protocols::validate(settings); });
 
   const io::Provenance provenance = io::make_provenance(kProgram, config, {input});
   const std::string checkpoint_path = io::checkpoint_path_for(options.out);
@@ -178,7 +184,9 @@ int run_shear_stage(const StageOptions& options) {
   if (options.resume) {
     io::check_resume(checkpoint_path, provenance);
     try {
-      shear = std::make_unique<protocols::ShearProtocol>(io::read_checkpoint(checkpoint_path), settings);
+      shear = with_keys(keys, config.source(), [&] {
+        return std::make_unique<protocols::ShearProtocol>(io::read_checkpoint(checkpoint_path), settings);
+      });
     } catch (const std::invalid_argument& e) {
       throw InputError(checkpoint_path + ": " + e.what());
     }
@@ -187,11 +195,9 @@ int run_shear_stage(const StageOptions& options) {
     warn_if_material_differs(input, start.material, material);
     start.material = material;
     start.numerics = numerics;
-    try {
-      shear = std::make_unique<protocols::ShearProtocol>(start, settings);
-    } catch (const std::invalid_argument& e) {  // e.g. a rate that needs more than 9e15 steps
-      throw InputError(std::string(e.what()) + " (shear.* keys)");
-    }
+    // The protocol may still refuse a field given the specimen (a rate
+    // that needs more than 9e15 steps).
+    shear = with_keys(keys, config.source(), [&] { return std::make_unique<protocols::ShearProtocol>(start, settings); });
   }
   bool warned = false;
   if (!options.resume && shear->max_inertial_number() > max_inertial) {

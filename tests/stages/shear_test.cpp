@@ -436,6 +436,10 @@ TEST(ShearStage, RefusesAnUnknownKey) {
   EXPECT_EQ(run_stage(options_for(in, dir / "bad.h5", {"shear.final_axial_strain=1.5"}), &err), 2);
   EXPECT_NE(err.find("shear.final_axial_strain"), std::string::npos) << err;
   EXPECT_NE(err.find("(0, 0.9]"), std::string::npos) << err;
+  // A value only the protocol can refuse (it needs the specimen's time
+  // step) is named by its key too, not by the protocol's field.
+  EXPECT_EQ(run_stage(options_for(in, dir / "slow.h5", {"shear.strain_rate_per_s=1e-300"}), &err), 2);
+  EXPECT_NE(err.find("shear.strain_rate_per_s: needs more than 9e15 steps"), std::string::npos) << err;
 }
 
 TEST(ShearStage, RefusesAConfiningPressureWithoutAState) {
