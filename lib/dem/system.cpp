@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -14,10 +15,12 @@ namespace triax::dem {
 namespace {
 
 // Below this many particles a step runs on one thread: waking a team
-// costs more than the work, and on a busy machine a barrier can wait a
-// whole scheduler slice. Results do not depend on it (each element is
-// computed the same way on any thread).
-constexpr std::int64_t kParallelMinimum = 1024;
+// costs more than the work. Measured on 2 cores (triax-bench on Table 3
+// packings at rest): two threads were slower than one at 1,071 and 3,791
+// particles (0.74x, 0.81x), even at 4,591 (1.03x) and faster from 4,224
+// up (1.22x; 1.57x at 9,265). Results do not depend on it (each element
+// is computed the same way on any thread).
+std::atomic<std::int64_t> parallel_minimum{4096};
 
 double sign(double v) { return (v > 0.0) - (v < 0.0); }
 
@@ -28,6 +31,9 @@ double damped(double f, double v, double alpha) { return f - alpha * std::abs(f)
 [[noreturn]] void refuse(const std::string& what) { throw InputError(what); }
 
 }  // namespace
+
+std::int64_t parallel_minimum_particles() { return parallel_minimum.load(); }
+void set_parallel_minimum_particles(std::int64_t particles) { parallel_minimum.store(particles); }
 
 System::System(ParticleSet particles, Walls walls, const Material& material, const Numerics& numerics)
     : particles_(std::move(particles)), walls_(walls), material_(material), numerics_(numerics) {
@@ -338,7 +344,7 @@ double System::integrate(std::int64_t first, std::int64_t last) {
 template <bool Frictionless>
 void System::advance_particles() {
   const auto n = static_cast<std::int64_t>(particles_.size());
-  const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
+  const int threads = n >= parallel_minimum.load(std::memory_order_relaxed) ? omp_get_max_threads() : 1;
   if (shares_.size() != static_cast<std::size_t>(threads) + 1) shares_ = balanced_shares(threads);
   const std::int64_t* share = shares_.data();
   const std::int64_t* first_pair = contacts_.first_as_i.data();

@@ -29,6 +29,25 @@ struct SystemState {
   std::uint64_t step = 0;
 };
 
+// Below this many particles a step runs on one thread (default 4096: two
+// threads were slower than one below ~4,000 on 2 cores). Process-wide;
+// tests lower it to check on small systems that the thread count changes
+// no bit.
+std::int64_t parallel_minimum_particles();
+void set_parallel_minimum_particles(std::int64_t particles);
+class ScopedParallelMinimum {
+ public:
+  explicit ScopedParallelMinimum(std::int64_t particles) : saved_(parallel_minimum_particles()) {
+    set_parallel_minimum_particles(particles);
+  }
+  ~ScopedParallelMinimum() { set_parallel_minimum_particles(saved_); }
+  ScopedParallelMinimum(const ScopedParallelMinimum&) = delete;
+  ScopedParallelMinimum& operator=(const ScopedParallelMinimum&) = delete;
+
+ private:
+  std::int64_t saved_;
+};
+
 class System {
  public:
   // Validates everything (InputError naming the quantity and range).

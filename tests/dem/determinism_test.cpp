@@ -62,6 +62,7 @@ std::vector<char> run_with_threads(int threads, int steps) {
 }
 
 TEST(Determinism, OneTwoThreeAndEightThreadsGiveIdenticalBytes) {
+  const ScopedParallelMinimum threaded(1024);  // 2744 particles: threaded
   // Eight threads on this machine's cores: more shares of the particles
   // than cores, some of them small.
   const auto one = run_with_threads(1, 1000);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "dem/system.hpp"
 
 namespace triax::stage {
 namespace {
@@ -58,6 +59,7 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 TEST(BenchStage, TwoThreadsStepToTheSameStateAsOne) {
+  const dem::ScopedParallelMinimum threaded(0);  // the case is small
   BenchOptions o = small_case();
   o.case_name = "binary";
   const std::string one = bench_output(o);
@@ -105,6 +107,7 @@ TEST(BenchStage, AnImportInAnyRowOrderStepsToTheSameState) {
 // The pack's creep and the drained shear: deterministic as the static
 // cases, on the workload they name.
 TEST(BenchStage, ThePackAndShearCasesStepToTheSameStateOnTwoThreads) {
+  const dem::ScopedParallelMinimum threaded(0);  // the cases are small
   for (const std::string name : {"pack", "shear"}) {
     BenchOptions o = small_case();
     o.case_name = name;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dem/measurements.hpp"
+#include "dem/system.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"
 #include "io/program.hpp"
@@ -279,6 +280,7 @@ TEST(ConsolidateStage, ResumedRunEqualsUninterruptedByteForByte) {
 }
 
 TEST(ConsolidateStage, OneThreadEqualsTwoThreadsByteForByte) {
+  const dem::ScopedParallelMinimum threaded(0);  // the specimen is small
   const std::string out = (test_dir("threads") / "consolidation.h5").string();
   StageOptions options = options_for(out);
   options.threads = 2;

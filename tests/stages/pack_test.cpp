@@ -19,6 +19,7 @@
 
 #include <unistd.h>
 
+#include "dem/system.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"
 #include "io/program.hpp"
@@ -404,6 +405,7 @@ TEST(PackStage, ResumeRefusesACheckpointOfOtherParameters) {
 // with contacts, neighbour rebuilds and moving walls) because two threads
 // on a shared or single core are slow.
 TEST(PackStage, TwoThreadsEqualOneThreadByteForByte) {
+  const dem::ScopedParallelMinimum threaded(0);  // the specimen is small
   const fs::path dir = test_dir("threads");
   std::vector<std::string> sets = kBinarySets;
   sets.back() = "pack.unbalanced_ratio_limit=0.3";

@@ -12,6 +12,7 @@
 
 #include "core/input_error.hpp"
 #include "dem/measurements.hpp"
+#include "dem/system.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"
 #include "io/program.hpp"
@@ -314,6 +315,7 @@ TEST(ShearStage, ResumedRunEqualsUninterruptedByteForByte) {
 }
 
 TEST(ShearStage, OneThreadEqualsTwoThreads) {
+  const dem::ScopedParallelMinimum threaded(1024);  // the specimen is small
   // 1200 spheres (the engine runs loops of fewer than 1024 elements on one
   // thread), compressed briefly: contacts, not equilibrium, are what counts.
   protocols::SpecimenSpec spec;
