@@ -22,6 +22,10 @@ namespace {
 // is computed the same way on any thread).
 std::atomic<std::int64_t> parallel_minimum{4096};
 
+// A wall candidate's stored force where it does not touch (a touching
+// one's is >= 0).
+constexpr double kNotTouching = -1.0;
+
 double sign(double v) { return (v > 0.0) - (v < 0.0); }
 
 // Local (non-viscous) damping of one degree of freedom: F + F_d with
@@ -285,15 +289,22 @@ void System::gather_forces(std::int64_t first, std::int64_t last) {
 
 void System::measure_wall_forces() {
   // Walls in order and particles ascending: a fixed summation order for the
-  // wall totals. apply_wall_forces adds the same forces to the particles.
+  // wall totals. Each candidate's force is kept for apply_wall_forces
+  // (kNotTouching where it does not touch).
   for (int w = 0; w < kWallCount; ++w) {
     double total = 0.0, k_total = 0.0;
     int count = 0;
-    for (const std::int32_t p : wall_candidates_[w]) {
+    const std::vector<std::int32_t>& list = wall_candidates_[w];
+    std::vector<double>& forces = wall_candidate_force_[w];
+    forces.resize(list.size());
+    for (std::size_t c = 0; c < list.size(); ++c) {
+      const std::int32_t p = list[c];
       const double overlap = wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
+      forces[c] = kNotTouching;
       if (overlap <= 0.0) continue;
       const double kn = wall_contact_stiffness(p);
-      total += normal_force(kn, overlap);
+      forces[c] = normal_force(kn, overlap);
+      total += forces[c];
       k_total += kn;
       ++count;
     }
@@ -309,14 +320,12 @@ void System::apply_wall_forces(std::int64_t first, std::int64_t last) {
     const int a = wall_axis(w);
     const double s = wall_inward_sign(w);
     const std::vector<std::int32_t>& list = wall_candidates_[w];
+    const std::vector<double>& forces = wall_candidate_force_[w];
     // The candidates are ascending: this share's are one run.
     const auto begin = std::lower_bound(list.begin(), list.end(), first);
     const auto end = std::lower_bound(begin, list.end(), last);
-    for (auto it = begin; it != end; ++it) {
-      const std::int32_t p = *it;
-      const double overlap = wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
-      if (overlap > 0.0) force_[p][a] += s * normal_force(wall_contact_stiffness(p), overlap);
-    }
+    for (auto c = static_cast<std::size_t>(begin - list.begin()); c < static_cast<std::size_t>(end - list.begin()); ++c)
+      if (forces[c] != kNotTouching) force_[list[c]][a] += s * forces[c];
   }
 }
 

@@ -103,7 +103,7 @@ class System {
   void evaluate_pair_forces(std::int64_t first, std::int64_t last);
   template <bool Frictionless>
   void gather_forces(std::int64_t first, std::int64_t last);
-  void measure_wall_forces();  // the walls' totals only
+  void measure_wall_forces();  // the walls' totals and each candidate's force
   void apply_wall_forces(std::int64_t first, std::int64_t last);
   template <bool Frictionless>
   double integrate(std::int64_t first, std::int64_t last);  // returns max |v|^2
@@ -121,6 +121,7 @@ class System {
   std::vector<double> inv_mass_, inv_inertia_, stiffness_;
   std::vector<Vec3> force_, torque_;
   std::vector<std::int32_t> wall_candidates_[kWallCount];  // ascending
+  std::vector<double> wall_candidate_force_[kWallCount];   // N, by candidate, this step
   std::vector<std::int64_t> shares_;  // balanced_shares, until the next rebuild
 
   double dt_ = 0.0, dt_critical_ = 0.0, skin_ = 0.0;
