@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "io/program.hpp"
+#include "core/run_program.hpp"
 #include "pipeline/commands.hpp"
 #include "pipeline/job.hpp"
 #include "pipeline/plan.hpp"
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  return triax::io::run_program("triax", [&] {
+  return triax::core::run_program("triax", [&] {
     const pipeline::Plan plan = pipeline::load_plan(file);
     if (graph->parsed()) {
       std::cout << pipeline::plan_dot(plan);

@@ -42,8 +42,6 @@ triax_test(io_test LIBS triax_io SOURCES
   io/config_test.cpp
   io/state_file_test.cpp
   io/text_file_test.cpp
-  io/checkpoint_file_test.cpp
-  io/run_loop_test.cpp
   io/data_hash_test.cpp
 )
 
@@ -78,6 +76,8 @@ triax_test(stage_test LIBS triax_stage SOURCES
   stages/pack_specimen_test.cpp
   stages/output_safety_test.cpp
   stages/settings_keys_test.cpp
+  stages/checkpoint_file_test.cpp
+  stages/run_loop_test.cpp
   stages/shear_test.cpp
   stages/stage_options_test.cpp
 )
@@ -105,7 +105,7 @@ triax_test(pipeline_test LIBS triax_pipeline SOURCES
 # The runner's tests run triax-fake-stage, a stand-in stage program that
 # writes a small deterministic artifact in milliseconds.
 add_executable(triax-fake-stage pipeline/fake_stage.cpp)
-target_link_libraries(triax-fake-stage PRIVATE triax_io)
+target_link_libraries(triax-fake-stage PRIVATE triax_stage)
 add_dependencies(pipeline_test triax-fake-stage triax)
 target_compile_definitions(pipeline_test PRIVATE TRIAX_FAKE_STAGE="$<TARGET_FILE:triax-fake-stage>"
                                                  TRIAX_RUNNER="$<TARGET_FILE:triax>"

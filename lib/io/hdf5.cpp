@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 
 namespace triax::io::hdf5 {
 namespace {
@@ -147,6 +148,24 @@ Id open_or_create_group(hid_t loc, const std::string& path) {
     group = Id(check(child, (present ? "open group " : "create group ") + name_of(parent, part)), H5Gclose);
   }
   return group;
+}
+
+Id open_for_reading(const std::string& path) {
+  const auto refuse = [&](const std::string& what) { throw InputError(path + ": " + what); };
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) refuse("no such file");
+  if (std::filesystem::is_directory(path, error)) refuse("is a directory, not an HDF5 file");
+  if (H5Fis_hdf5(path.c_str()) <= 0) refuse("not an HDF5 file");
+  return Id(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot be opened"), H5Fclose);
+}
+
+Id open_group_for_reading(const std::string& path, hid_t file, const std::string& group) {
+  std::string where = (group.empty() || group.front() != '/') ? "/" + group : group;
+  while (where.size() > 1 && where.back() == '/') where.pop_back();
+  if (!exists(file, where)) throw InputError(path + ": group " + where + " is missing");
+  Id opened(check(H5Oopen(file, where.c_str(), H5P_DEFAULT), "open " + where), H5Oclose);
+  if (H5Iget_type(opened.get()) != H5I_GROUP) throw InputError(path + ": " + where + " is not a group");
+  return opened;
 }
 
 bool exists(hid_t loc, const std::string& path) {

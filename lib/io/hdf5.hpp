@@ -73,6 +73,14 @@ Id dataset_creation_list();
 // time-tracked creation lists.
 Id open_or_create_group(hid_t loc, const std::string& path);
 
+// Open artifact `path` read-only. InputError "PATH: no such file", "PATH:
+// is a directory, not an HDF5 file" or "PATH: not an HDF5 file" first.
+Id open_for_reading(const std::string& path);
+// Group `group` ("/", "/states/peak"; a missing leading '/' is added) of
+// the open `file` of artifact `path`. InputError "PATH: group G is missing"
+// or "PATH: G is not a group".
+Id open_group_for_reading(const std::string& path, hid_t file, const std::string& group);
+
 // Whether an object exists at path below loc (every component checked, so
 // a missing parent is "no", not an error).
 bool exists(hid_t loc, const std::string& path);

@@ -1,12 +1,8 @@
 #include "io/state_file.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
-#include <filesystem>
 #include <optional>
-#include <set>
 #include <type_traits>
 
 #include "core/input_error.hpp"
@@ -15,23 +11,9 @@
 namespace triax::io {
 namespace {
 
-namespace fs = std::filesystem;
 using dem::kWallCount;
 using dem::Vec3;
 using hdf5::check;
-
-static_assert(std::is_same_v<hid_t, std::int64_t>, "ArtifactWriter keeps a hid_t as std::int64_t");
-
-// Run an HDF5 action on file `path`: its failures become runtime errors
-// that name the file (the user knows files, not HDF5 identifiers).
-template <typename Action>
-auto on_file(const std::string& path, Action action) {
-  try {
-    return action();
-  } catch (const hdf5::Error& error) {
-    throw std::runtime_error(path + ": " + error.what());
-  }
-}
 
 std::vector<double> flatten(const std::vector<Vec3>& vectors) {
   std::vector<double> flat;
@@ -69,49 +51,13 @@ void check_writable(const std::string& path, const dem::SystemState& s) {
 
 }  // namespace
 
-ArtifactWriter::ArtifactWriter(const std::string& path, const Provenance& provenance)
-    : path_(path), temp_path_(path + ".tmp-" + std::to_string(::getpid())) {
-  hdf5::silence_error_printing();
-  on_file(path_, [&] {
-    const hdf5::Id creation = hdf5::file_creation_list();
-    const hdf5::Id access(check(H5Pcreate(H5P_FILE_ACCESS), "create a property list"), H5Pclose);
-    // STRONG: closing the file closes whatever is still open in it, so
-    // commit() really has flushed everything when it renames.
-    check(H5Pset_fclose_degree(access.get(), H5F_CLOSE_STRONG), "set the close degree");
-    file_ = check(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, creation.get(), access.get()),
-                  "create " + temp_path_);
-    try {
-      hdf5::write_attribute(file_, "program", provenance.program);
-      hdf5::write_attribute(file_, "program_version", provenance.program_version);
-      hdf5::write_attribute(file_, "parameters", provenance.parameters_yaml);
-      hdf5::write_attribute(file_, "inputs", provenance.input_hashes);
-    } catch (...) {
-      H5Fclose(file_);
-      std::error_code ignored;
-      fs::remove(temp_path_, ignored);
-      throw;
-    }
-  });
-}
-
-ArtifactWriter::~ArtifactWriter() {
-  if (file_ >= 0) H5Fclose(file_);
-  std::error_code ignored;
-  fs::remove(temp_path_, ignored);  // nothing left after a successful commit
-}
-
-std::int64_t ArtifactWriter::file() const {
-  if (file_ < 0) throw std::logic_error(path_ + ": written to after commit()");
-  return file_;
-}
-
-void ArtifactWriter::write_state(const std::string& group, const dem::SystemState& s, const std::string& stage,
-                                 double confining_pressure) {
-  check_writable(path_, s);
-  on_file(path_, [&] {
+void write_state(ArtifactWriter& writer, const std::string& group, const dem::SystemState& s,
+                 const std::string& stage, double confining_pressure) {
+  check_writable(writer.path(), s);
+  writer.write_with([&](hid_t file) {
     using hdf5::write_attribute;
     const hsize_t n = s.particles.size(), m = s.history_pairs.size(), w = kWallCount;
-    const hdf5::Id g = hdf5::open_or_create_group(file(), group);
+    const hdf5::Id g = hdf5::open_or_create_group(file, group);
     {
       const hdf5::Id particles = hdf5::open_or_create_group(g.get(), "particles");
       const hid_t at = particles.get();
@@ -173,129 +119,6 @@ void ArtifactWriter::write_state(const std::string& group, const dem::SystemStat
   });
 }
 
-void ArtifactWriter::write_table(const std::string& path, const std::vector<std::string>& columns,
-                                 const std::vector<std::vector<double>>& rows, const std::vector<std::string>& units) {
-  const auto refuse = [&](const std::string& what) {
-    throw std::invalid_argument(path_ + ": cannot write table " + path + ": " + what);
-  };
-  if (units.size() != columns.size()) refuse("one unit per column is needed");
-  std::set<std::string> seen;
-  for (const std::string& c : columns)
-    if (c.empty() || c.find('/') != std::string::npos || c == "." || !seen.insert(c).second)
-      refuse("column name '" + c + "' is empty, contains '/' or repeats");
-  for (std::size_t r = 0; r < rows.size(); ++r)
-    if (rows[r].size() != columns.size())
-      refuse("row " + std::to_string(r) + " has " + std::to_string(rows[r].size()) + " values for " +
-             std::to_string(columns.size()) + " columns");
-  on_file(path_, [&] {
-    const hdf5::Id table = hdf5::open_or_create_group(file(), path);
-    hdf5::write_attribute(table.get(), "columns", columns);
-    std::vector<double> column(rows.size());
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      for (std::size_t r = 0; r < rows.size(); ++r) column[r] = rows[r][c];
-      hdf5::write_doubles(table.get(), columns[c], {rows.size()}, column.data(), units[c]);
-    }
-  });
-}
-
-namespace {
-
-// The dataset's parent group (created) and its own name.
-std::pair<std::string, std::string> split_dataset_path(const std::string& writer_path, const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  if (name.empty()) throw std::invalid_argument(writer_path + ": dataset path '" + path + "' has no name");
-  return {slash == std::string::npos ? std::string("/") : path.substr(0, slash), name};
-}
-
-std::uint64_t element_count(const std::vector<std::uint64_t>& dims) {
-  std::uint64_t n = 1;
-  for (const std::uint64_t d : dims) n *= d;
-  return n;
-}
-
-template <typename T, typename Write>
-void write_dataset(const std::string& writer_path, hid_t file, const std::string& path,
-                   const std::vector<std::uint64_t>& dims, const std::vector<T>& data, Write write) {
-  if (element_count(dims) != data.size())
-    throw std::invalid_argument(writer_path + ": dataset " + path + ": shape and data size differ");
-  const auto [parent, name] = split_dataset_path(writer_path, path);
-  on_file(writer_path, [&] {
-    const hdf5::Id group = hdf5::open_or_create_group(file, parent);
-    const std::vector<hsize_t> shape(dims.begin(), dims.end());
-    write(group.get(), name, shape, data.data());
-  });
-}
-
-}  // namespace
-
-void ArtifactWriter::write_doubles(const std::string& path, const std::vector<std::uint64_t>& dims,
-                                   const std::vector<double>& data, const std::string& units) {
-  write_dataset(path_, file(), path, dims, data, [&](hid_t g, const std::string& n, const auto& shape, const double* d) {
-    hdf5::write_doubles(g, n, shape, d, units);
-  });
-}
-
-void ArtifactWriter::write_int32s(const std::string& path, const std::vector<std::uint64_t>& dims,
-                                  const std::vector<std::int32_t>& data, const std::string& units) {
-  write_dataset(path_, file(), path, dims, data,
-                [&](hid_t g, const std::string& n, const auto& shape, const std::int32_t* d) {
-                  hdf5::write_int32s(g, n, shape, d, units);
-                });
-}
-
-void ArtifactWriter::write_uint8s(const std::string& path, const std::vector<std::uint64_t>& dims,
-                                  const std::vector<std::uint8_t>& data, const std::string& units) {
-  write_dataset(path_, file(), path, dims, data,
-                [&](hid_t g, const std::string& n, const auto& shape, const std::uint8_t* d) {
-                  hdf5::write_uint8s(g, n, shape, d, units);
-                });
-}
-
-void ArtifactWriter::create_group(const std::string& path) {
-  on_file(path_, [&] { (void)hdf5::open_or_create_group(file(), path); });
-}
-
-namespace {
-
-template <typename T>
-void set_attribute_on(const std::string& file_path, hid_t file, const std::string& object_path,
-                      const std::string& name, const T& value) {
-  on_file(file_path, [&] {
-    const hdf5::Id object(check(H5Oopen(file, object_path.c_str(), H5P_DEFAULT), "open " + object_path), H5Oclose);
-    hdf5::write_attribute(object.get(), name, value);
-  });
-}
-
-}  // namespace
-
-void ArtifactWriter::set_attribute(const std::string& object_path, const std::string& name, double value) {
-  set_attribute_on(path_, file(), object_path, name, value);
-}
-
-void ArtifactWriter::set_attribute(const std::string& object_path, const std::string& name, std::int64_t value) {
-  set_attribute_on(path_, file(), object_path, name, value);
-}
-
-void ArtifactWriter::set_attribute(const std::string& object_path, const std::string& name,
-                                   const std::string& value) {
-  set_attribute_on(path_, file(), object_path, name, value);
-}
-
-void ArtifactWriter::set_attribute(const std::string& object_path, const std::string& name,
-                                   const std::vector<std::string>& values) {
-  set_attribute_on(path_, file(), object_path, name, values);
-}
-
-void ArtifactWriter::commit() {
-  const hid_t id = file();
-  file_ = -1;
-  on_file(path_, [&] { check(H5Fclose(id), "close (flush) " + temp_path_); });
-  std::error_code error;
-  fs::rename(temp_path_, path_, error);
-  if (error) throw std::runtime_error(path_ + ": cannot move " + temp_path_ + " into place: " + error.message());
-}
-
 // ---- reading ---------------------------------------------------------------
 
 namespace {
@@ -307,11 +130,8 @@ class StateReader {
   StateReader(const std::string& path, const std::string& group) : path_(path) {
     prefix_ = (group.empty() || group.front() != '/') ? "/" + group : group;
     while (!prefix_.empty() && prefix_.back() == '/') prefix_.pop_back();
-    file_ = open_file();
-    const std::string where = prefix_.empty() ? "/" : prefix_;
-    if (!hdf5::exists(file_.get(), where)) refuse("group " + where + " is missing");
-    group_ = hdf5::Id(check(H5Oopen(file_.get(), where.c_str(), H5P_DEFAULT), "open " + where), H5Oclose);
-    if (H5Iget_type(group_.get()) != H5I_GROUP) refuse(where + " is not a group");
+    file_ = hdf5::open_for_reading(path);
+    group_ = hdf5::open_group_for_reading(path, file_.get(), group);
   }
 
   [[noreturn]] void refuse(const std::string& what) const { throw InputError(path_ + ": " + what); }
@@ -370,14 +190,6 @@ class StateReader {
   }
 
  private:
-  hdf5::Id open_file() const {
-    std::error_code error;
-    if (!fs::exists(path_, error)) refuse("no such file");
-    if (fs::is_directory(path_, error)) refuse("is a directory, not an HDF5 file");
-    if (H5Fis_hdf5(path_.c_str()) <= 0) refuse("not an HDF5 file");
-    return hdf5::Id(check(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot be opened"), H5Fclose);
-  }
-
   hdf5::Id open(const std::string& relative, bool integer) {
     if (!has(relative)) refuse(where(relative) + " is missing: not a specimen state");
     hdf5::Id dataset(check(H5Oopen(file_.get(), where(relative).c_str(), H5P_DEFAULT), "open " + where(relative)),
@@ -496,58 +308,6 @@ StateLabel read_state_label(const std::string& path, const std::string& group) {
     if (check(H5Aexists(in.group(), "stage"), "look up attribute stage") <= 0)
       in.refuse("attribute stage of " + group + " is missing: not a specimen state");
     return StateLabel{hdf5::read_string_attribute(in.group(), "stage"), in.attribute("confining_pressure")};
-  });
-}
-
-bool has_attribute(const std::string& path, const std::string& group, const std::string& name) {
-  return reading(path, [&] {
-    StateReader in(path, group);
-    return check(H5Aexists(in.group(), name.c_str()), "look up attribute " + name) > 0;
-  });
-}
-
-namespace {
-
-// The attribute `name` of `group`, read by `read`, refused by name if absent.
-template <typename Read>
-auto read_group_attribute(const std::string& path, const std::string& group, const std::string& name, Read read) {
-  return reading(path, [&] {
-    StateReader in(path, group);
-    if (check(H5Aexists(in.group(), name.c_str()), "look up attribute " + name) <= 0)
-      in.refuse("attribute " + name + " of group " + group + " is missing");
-    return read(in.group());
-  });
-}
-
-}  // namespace
-
-double read_double_attribute(const std::string& path, const std::string& group, const std::string& name) {
-  return read_group_attribute(path, group, name, [&](hid_t g) { return hdf5::read_double_attribute(g, name); });
-}
-
-std::string read_string_attribute(const std::string& path, const std::string& group, const std::string& name) {
-  return read_group_attribute(path, group, name, [&](hid_t g) { return hdf5::read_string_attribute(g, name); });
-}
-
-std::vector<std::string> read_string_array_attribute(const std::string& path, const std::string& group,
-                                                     const std::string& name) {
-  return read_group_attribute(path, group, name, [&](hid_t g) { return hdf5::read_string_array_attribute(g, name); });
-}
-
-std::vector<std::string> list_groups(const std::string& path, const std::string& parent) {
-  return reading(path, [&] {
-    // A StateReader opens and checks the file and the group; nothing more.
-    StateReader in(path, parent);
-    std::vector<std::string> names;
-    auto collect = [](hid_t group, const char* name, const H5L_info_t*, void* data) -> herr_t {
-      const hid_t object = H5Oopen(group, name, H5P_DEFAULT);
-      if (object < 0) return -1;
-      if (H5Iget_type(object) == H5I_GROUP) static_cast<std::vector<std::string>*>(data)->push_back(name);
-      H5Oclose(object);
-      return 0;
-    };
-    check(H5Literate(in.group(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names), "list " + parent);
-    return names;
   });
 }
 

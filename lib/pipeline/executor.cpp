@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "io/data_hash.hpp"
-#include "io/stage_run.hpp"
 #include "io/text_file.hpp"
 #include "pipeline/lock_file.hpp"
 #include "pipeline/status.hpp"

@@ -18,7 +18,6 @@
 
 #include "core/input_error.hpp"
 #include "io/data_hash.hpp"
-#include "io/stage_run.hpp"
 #include "pipeline/executor.hpp"
 #include "pipeline/launcher.hpp"
 #include "pipeline/lock_file.hpp"

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
-#include "io/checkpoint_file.hpp"
+#include "io/artifact_file.hpp"
 #include "pipeline/lock_file.hpp"
 #include "pipeline/status.hpp"
 #include "pipeline/store.hpp"

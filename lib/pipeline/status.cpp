@@ -4,10 +4,9 @@
 #include <map>
 #include <optional>
 
-#include "io/data_hash.hpp"
-#include "io/stage_run.hpp"
-#include "pipeline/config_diff.hpp"
 #include "core/text.hpp"
+#include "io/data_hash.hpp"
+#include "pipeline/config_diff.hpp"
 
 namespace triax::pipeline {
 namespace {

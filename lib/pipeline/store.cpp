@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/artifact_paths.hpp"
 #include "io/text_file.hpp"
 
 namespace triax::pipeline {
@@ -15,9 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The stages' name for the checkpoint of --out out.h5 (io/stage_run.hpp,
-// checkpoint_path_for), as the runner runs them.
-constexpr const char* kCheckpoint = "out.checkpoint.h5";
+// The stages' checkpoint of --out out.h5, as the runner runs them.
+const std::string kCheckpoint = io::checkpoint_path_for("out.h5");
 // Beside it, the logs of the stopped attempts it comes from; it follows the
 // checkpoint into the resumed run's directory, and so into runs/KEY.
 constexpr const char* kEarlierLogs = "log.earlier-attempts.txt";

@@ -9,15 +9,12 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "core/table.hpp"
 #include "dem/system.hpp"
 
 namespace triax::protocols {
 
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<std::string> units;
-  std::vector<std::vector<double>> rows;
-};
+using core::Table;
 
 struct ProtocolCheckpoint {
   std::string protocol;                         // "pack", "consolidate", "shear"

@@ -9,10 +9,9 @@
 #include <tuple>
 
 #include "core/input_error.hpp"
+#include "io/artifact_file.hpp"
 #include "io/artifact_values.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/data_hash.hpp"
-#include "io/state_file.hpp"
 #include "report/study_figures.hpp"
 #include "report/subnetwork_shares.hpp"
 

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "fit/criteria.hpp"
-#include "io/checkpoint_file.hpp"
+#include "io/artifact_file.hpp"
 #include "report/subnetwork_shares.hpp"
 
 namespace triax::report {
@@ -106,7 +106,7 @@ Figure coordination_figure(const StudyInputs& study, double pressure_kpa) {
     const double p = nearest_on_log_scale(consolidated, pressure_kpa * kPa);
     for (std::size_t i = 0; i < strain.size(); ++i) {
       if (!std::isnan(strain[i]) || pressure[i] != p) continue;
-      const protocols::Table h = io::read_table(m.path, m.groups[i] + "/coordination_histogram");
+      const core::Table h = io::read_table(m.path, m.groups[i] + "/coordination_histogram");
       const NamedTable histogram{h, m.path + ":" + m.groups[i] + "/coordination_histogram"};
       const std::vector<double> all = histogram.column("all");
       double total = 0;

@@ -5,11 +5,9 @@
 #include <map>
 
 #include "core/input_error.hpp"
-#include "io/data_hash.hpp"
+#include "io/artifact_file.hpp"
 #include "io/artifact_values.hpp"
-#include "io/checkpoint_file.hpp"
-#include "io/stage_run.hpp"
-#include "io/state_file.hpp"
+#include "io/data_hash.hpp"
 
 namespace triax::report {
 namespace {

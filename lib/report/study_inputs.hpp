@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "protocols/resumable.hpp"
+#include "core/table.hpp"
 
 namespace triax::report {
 
@@ -23,9 +23,9 @@ struct InputArtifact {
   std::string hash;             // XXH3-64 of its bytes (hex), as the provenance has it
 };
 
-// A numeric table (protocols::Table) with columns looked up by name.
+// A numeric table (core::Table) with columns looked up by name.
 struct NamedTable {
-  protocols::Table table;
+  core::Table table;
   std::string origin;  // "FILE:/group", for errors
   // The column, every row; InputError naming origin and column if absent.
   std::vector<double> column(const std::string& name) const;

@@ -9,16 +9,16 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/hash.hpp"
 #include "core/input_error.hpp"
 #include "io/config.hpp"
-#include "core/hash.hpp"
 #include "io/content_hash.hpp"
 #include "io/engine_config.hpp"
-#include "io/program.hpp"
 #include "io/sphere_csv.hpp"
 #include "protocols/shear_protocol.hpp"
 #include "protocols/specimen.hpp"
 #include "protocols/throughput_benchmark.hpp"
+#include "stage/program.hpp"
 
 namespace triax::stage {
 namespace {
@@ -38,8 +38,8 @@ dem::Walls parse_box(const std::string& text) {
 }  // namespace
 
 int run_bench_stage(const BenchOptions& options) {
-  const int used = io::use_threads(options.threads);
-  io::Config config = io::load_config(options.config_path, options.sets);
+  const int used = use_threads(options.threads);
+  io::Config config = load_config(options.config_path, options.sets);
   const dem::Material material = io::read_material(config);
   const dem::Numerics numerics = io::read_numerics(config);
   config.require_all_used();

@@ -3,16 +3,16 @@
 #include <chrono>
 #include <cstdio>
 
-#include "io/progress.hpp"
-#include "io/run_loop.hpp"
+#include "stage/progress.hpp"
+#include "stage/run_loop.hpp"
 
 namespace triax::stage {
 
 CheckpointedRun run_with_checkpoints(const char* program, protocols::ResumableProtocol& protocol,
                                      const StageOptions& options, const std::string& checkpoint_path,
                                      const io::Provenance& provenance) {
-  io::ProgressLine progress(program, 5.0, !options.quiet);
-  io::RunLoopOptions loop;
+  ProgressLine progress(program, 5.0, !options.quiet);
+  RunLoopOptions loop;
   loop.checkpoint_path = checkpoint_path;
   loop.checkpoint_interval_seconds = options.checkpoint_seconds;
   loop.chunk_steps = kChunkSteps;
@@ -20,7 +20,7 @@ CheckpointedRun run_with_checkpoints(const char* program, protocols::ResumablePr
   const std::uint64_t steps_before = protocol.steps_taken();
   const auto started = std::chrono::steady_clock::now();
   CheckpointedRun out;
-  out.stopped = io::run_resumable(protocol, loop, progress) == io::RunOutcome::stopped;
+  out.stopped = run_resumable(protocol, loop, progress) == RunOutcome::stopped;
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out.steps = protocol.steps_taken() - steps_before;
   if (out.stopped)

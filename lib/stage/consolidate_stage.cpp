@@ -13,17 +13,17 @@
 
 #include "core/input_error.hpp"
 #include "dem/measurements.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/config.hpp"
-#include "stage/settings_keys.hpp"
 #include "io/engine_config.hpp"
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/state_xdmf.hpp"
-#include "io/stop_signal.hpp"
 #include "protocols/consolidate_protocol.hpp"
+#include "stage/checkpoint_file.hpp"
 #include "stage/checkpointed_run.hpp"
+#include "stage/program.hpp"
+#include "stage/settings_keys.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace triax::stage {
 namespace {
@@ -84,12 +84,12 @@ void check_material(const std::string& in_path, const dem::Material& config, con
 }  // namespace
 
 int run_consolidate_stage(const StageOptions& options) {
-  const int threads = io::use_threads(options.threads);
-  io::Config config = io::load_config(options.config_path, options.sets);
+  const int threads = use_threads(options.threads);
+  io::Config config = load_config(options.config_path, options.sets);
   if (options.inputs.size() != 1)
     throw InputError("--in: " + std::string(kProgram) + " reads exactly one specimen state, got " +
                      std::to_string(options.inputs.size()));
-  io::check_output_path(options.out, "the consolidation's HDF5 file", options.inputs);
+  check_output_path(options.out, "the consolidation's HDF5 file", options.inputs);
   const std::string& in_path = options.inputs.front();
 
   dem::Material material = io::read_material(config);
@@ -118,13 +118,13 @@ int run_consolidate_stage(const StageOptions& options) {
   start.material = material;
   start.numerics = numerics;
 
-  const io::Provenance provenance = io::make_provenance(kProgram, config, {in_path});
+  const io::Provenance provenance = make_provenance(kProgram, config, {in_path});
   const std::string checkpoint_path = io::checkpoint_path_for(options.out);
-  io::refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
+  refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
   std::unique_ptr<protocols::ConsolidationProtocol> protocol;
   if (options.resume) {
-    io::check_resume(checkpoint_path, provenance);
-    const protocols::ProtocolCheckpoint checkpoint = io::read_checkpoint(checkpoint_path);
+    check_resume(checkpoint_path, provenance);
+    const protocols::ProtocolCheckpoint checkpoint = read_checkpoint(checkpoint_path);
     try {
       protocol = std::make_unique<protocols::ConsolidationProtocol>(checkpoint, settings);
     } catch (const InputError& error) {
@@ -134,19 +134,19 @@ int run_consolidate_stage(const StageOptions& options) {
     protocol = std::make_unique<protocols::ConsolidationProtocol>(start, settings);
   }
 
-  io::install_stop_handlers();
+  install_stop_handlers();
   const CheckpointedRun run = run_with_checkpoints(kProgram, *protocol, options, checkpoint_path, provenance);
   if (run.stopped) return 3;
 
   const dem::System& system = protocol->system();
-  const protocols::Table& table = protocol->table();
+  const core::Table& table = protocol->table();
   io::ArtifactWriter writer(options.out, provenance);
   writer.write_table("/consolidation", table.columns, table.rows, table.units);
   std::vector<io::XdmfGrid> grids;
   for (const double pressure : settings.pressures) {
     const std::string name = protocols::consolidated_state_name(pressure);
     const dem::SystemState& state = protocol->states().at(name);
-    writer.write_state("/states/" + name, state, "consolidate", pressure);
+    io::write_state(writer, "/states/" + name, state, "consolidate", pressure);
     for (io::XdmfGrid& g : io::state_xdmf_grids(name, "/states/" + name, state)) grids.push_back(std::move(g));
   }
   writer.set_attribute("/", "stage", "consolidate");  // as every artifact's root says what made it
@@ -158,7 +158,7 @@ int run_consolidate_stage(const StageOptions& options) {
   // place (as triax-micro does): a reader that finds OUT finds OUT.xdmf.
   io::write_xdmf_beside(options.out, grids);
   writer.commit();
-  io::remove_checkpoint(checkpoint_path);
+  remove_checkpoint(checkpoint_path);
 
   write_stage_run_record(options, threads, run.wall_seconds, run.steps, *protocol, system);
 

@@ -33,7 +33,7 @@
 
 namespace triax::stage {
 
-// Exit status: 0 done; 2 bad input (io::run_program maps the InputError);
+// Exit status: 0 done; 2 bad input (run_program maps the InputError);
 // 1 no equilibrium at some pressure within consolidate.max_steps_per_pressure
 // (std::runtime_error naming the pressure); 3 stopped by SIGINT/SIGTERM
 // after writing OUT.checkpoint.h5 (rerun with --resume to continue).

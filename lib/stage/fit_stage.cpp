@@ -8,10 +8,10 @@
 #include "fit/fit_artifact.hpp"
 #include "fit/fit_text.hpp"
 #include "fit/peaks.hpp"
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
-#include "io/state_file.hpp"
+#include "io/artifact_file.hpp"
 #include "io/text_file.hpp"
+#include "stage/program.hpp"
+#include "stage/stage_run.hpp"
 
 namespace triax::stage {
 namespace {
@@ -23,8 +23,8 @@ constexpr const char* kProgram = "triax-fit";
 std::string fit_yaml_path_for(const std::string& out_path) { return io::sibling_path(out_path, ".yaml"); }
 
 int run_fit_stage(const StageOptions& options) {
-  io::use_threads(options.threads);  // nothing here is parallel; accepted as every stage does
-  io::Config config = io::load_config(options.config_path, options.sets);
+  use_threads(options.threads);  // nothing here is parallel; accepted as every stage does
+  io::Config config = load_config(options.config_path, options.sets);
   fit::FitSettings settings;
   settings.fines_content_tolerance =
       config.get_double("fit.fines_content_tolerance", 0.01, io::Range{0.0, 0.5, true, false});
@@ -37,7 +37,7 @@ int run_fit_stage(const StageOptions& options) {
   config.require_all_used(other_sections({"fit"}, /*reads_engine=*/false));
   if (options.inputs.empty())
     throw InputError("--in: triax-fit needs at least one input (shear artifacts or CSVs of peaks)");
-  io::check_output_path(options.out, "the fitted criteria (HDF5)", options.inputs);
+  check_output_path(options.out, "the fitted criteria (HDF5)", options.inputs);
 
   std::vector<fit::Peak> peaks;
   for (std::size_t k = 0; k < options.inputs.size(); ++k) {
@@ -62,7 +62,7 @@ int run_fit_stage(const StageOptions& options) {
               << (result.eq9.empty() ? "; nothing is fitted\n" : "; only Eq. 9 is fitted\n");
 
   const std::string yaml_path = fit_yaml_path_for(options.out);
-  io::ArtifactWriter writer(options.out, io::make_provenance(kProgram, config, options.inputs));
+  io::ArtifactWriter writer(options.out, make_provenance(kProgram, config, options.inputs));
   fit::write_fit_artifact(writer, result);
   // The YAML first: a reader that finds OUT finds it beside it.
   io::write_text_atomically(yaml_path, fit::fit_yaml(result));

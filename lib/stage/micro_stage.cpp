@@ -12,11 +12,11 @@
 #include "analysis/contact_forces.hpp"
 #include "analysis/state_analysis.hpp"
 #include "core/input_error.hpp"
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/text_file.hpp"
 #include "io/xdmf.hpp"
+#include "stage/program.hpp"
+#include "stage/stage_run.hpp"
 
 namespace triax::stage {
 namespace {
@@ -205,10 +205,10 @@ std::vector<io::XdmfGrid> xdmf_grids(const std::string& name, const std::string&
 }  // namespace
 
 int run_micro_stage(const StageOptions& options) {
-  (void)io::use_threads(options.threads);  // the analysis is serial; validated like every stage's
-  io::Config config = io::load_config(options.config_path, options.sets);
+  (void)use_threads(options.threads);  // the analysis is serial; validated like every stage's
+  io::Config config = load_config(options.config_path, options.sets);
   if (options.inputs.empty()) throw InputError("--in: triax-micro needs at least one state, consolidation or shear artifact");
-  io::check_output_path(options.out, "the micro-analysis artifact", options.inputs);
+  check_output_path(options.out, "the micro-analysis artifact", options.inputs);
   analysis::RattlerRule rule;
   rule.min_contacts = static_cast<int>(config.get_int("micro.rattler_min_contacts", 4, io::Range{0, 64, true, true}));
   rule.iterative = config.get_bool("micro.rattler_iterative", false);
@@ -221,7 +221,7 @@ int run_micro_stage(const StageOptions& options) {
     total += sources.back().size();
   }
 
-  const io::Provenance provenance = io::make_provenance(kProgram, config, options.inputs);
+  const io::Provenance provenance = make_provenance(kProgram, config, options.inputs);
   io::ArtifactWriter writer(options.out, provenance);
   const std::vector<std::string> columns = summary_columns();
   std::vector<std::vector<double>> rows;

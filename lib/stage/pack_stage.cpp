@@ -13,20 +13,20 @@
 #include <vector>
 
 #include "core/input_error.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/config.hpp"
 #include "io/engine_config.hpp"
-#include "io/program.hpp"
-#include "io/progress.hpp"
 #include "io/sphere_csv.hpp"
-#include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/state_xdmf.hpp"
-#include "io/stop_signal.hpp"
 #include "protocols/pack_protocol.hpp"
 #include "protocols/specimen.hpp"
 #include "protocols/target_void_ratio_pack.hpp"
+#include "stage/checkpoint_file.hpp"
 #include "stage/checkpointed_run.hpp"
+#include "stage/program.hpp"
+#include "stage/progress.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace triax::stage {
 namespace {
@@ -185,7 +185,7 @@ struct StoppedWhilePlacing {
 void refuse_what_cannot_fit(const protocols::SpecimenSpec& spec) {
   const protocols::ParticleCounts counts = protocols::particle_counts(spec);
   const double need = protocols::pack_memory_estimate(counts.coarse + counts.fine);
-  const std::optional<double> available = io::available_memory_bytes();
+  const std::optional<double> available = available_memory_bytes();
   if (!available || need <= *available) return;
   std::ostringstream m;
   m.precision(3);
@@ -205,13 +205,13 @@ dem::SystemState placed_specimen(const protocols::SpecimenSpec& spec, const dem:
   const auto progress = [&](std::int64_t placed, std::int64_t total) {
     // Between the first and the last sphere only: a stop asked for before
     // the run stops it after its first chunk of steps, as every stage's.
-    if (placed > 0 && placed < total && io::stop_requested()) throw StoppedWhilePlacing{placed, total};
+    if (placed > 0 && placed < total && stop_requested()) throw StoppedWhilePlacing{placed, total};
     const auto now = std::chrono::steady_clock::now();
     if (quiet || placed == total || now - last < std::chrono::seconds(5)) return;
     last = now;
     std::fprintf(stderr, "%s: placing the spheres, %lld of %lld (%.1f %%) | %s so far\n", kProgram,
                  static_cast<long long>(placed), static_cast<long long>(total), 100.0 * placed / total,
-                 io::format_duration(std::chrono::duration<double>(now - started).count()).c_str());
+                 format_duration(std::chrono::duration<double>(now - started).count()).c_str());
   };
   protocols::PlacedSpecimen placed = protocols::place_random(spec, progress);
   dem::SystemState state;
@@ -251,12 +251,12 @@ void refuse_unfound_target(const protocols::TargetVoidRatioPack& search, const s
 
 int run_pack_stage(const StageOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  const int threads = io::use_threads(options.threads);
+  const int threads = use_threads(options.threads);
   if (!options.inputs.empty())
     throw InputError("--in is not used by triax-pack: to start from given spheres set specimen.import_csv");
-  io::check_output_path(options.out, "the packed specimen's HDF5 file", options.inputs);
+  check_output_path(options.out, "the packed specimen's HDF5 file", options.inputs);
 
-  io::Config config = io::load_config(options.config_path, options.sets);
+  io::Config config = load_config(options.config_path, options.sets);
   const PackInput input = read_pack_input(config);
   const dem::Material material = io::read_material(config);
   const dem::Numerics numerics = io::read_numerics(config);
@@ -266,9 +266,9 @@ int run_pack_stage(const StageOptions& options) {
 
   std::vector<std::string> input_paths;
   if (input.import_csv) input_paths.push_back(*input.import_csv);
-  const io::Provenance provenance = io::make_provenance(kProgram, config, input_paths);
+  const io::Provenance provenance = make_provenance(kProgram, config, input_paths);
   const std::string checkpoint_path = io::checkpoint_path_for(options.out);
-  io::refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
+  refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
 
   // A plain pack, or a search over the packing friction whose trials all
   // start from the same specimen (rebuilt on resume: placement is a pure
@@ -279,18 +279,18 @@ int run_pack_stage(const StageOptions& options) {
   };
   std::unique_ptr<protocols::PackProtocol> plain;
   std::unique_ptr<protocols::TargetVoidRatioPack> search;
-  if (options.resume) io::check_resume(checkpoint_path, provenance);
-  io::install_stop_handlers();
+  if (options.resume) check_resume(checkpoint_path, provenance);
+  install_stop_handlers();
   try {
     if (input.target) {
       search =
           options.resume
               ? std::make_unique<protocols::TargetVoidRatioPack>(
-                    initial_specimen(), io::read_checkpoint(checkpoint_path), input.settings, *input.target)
+                    initial_specimen(), read_checkpoint(checkpoint_path), input.settings, *input.target)
               : std::make_unique<protocols::TargetVoidRatioPack>(initial_specimen(), input.settings, *input.target);
     } else {
       plain = options.resume
-                  ? std::make_unique<protocols::PackProtocol>(io::read_checkpoint(checkpoint_path), input.settings)
+                  ? std::make_unique<protocols::PackProtocol>(read_checkpoint(checkpoint_path), input.settings)
                   : std::make_unique<protocols::PackProtocol>(initial_specimen(), input.settings);
     }
   } catch (const StoppedWhilePlacing& stop) {
@@ -323,7 +323,7 @@ int run_pack_stage(const StageOptions& options) {
   const dem::System& system = pack.system();
   const dem::SystemState packed = system.state();
   io::ArtifactWriter writer(options.out, provenance);
-  writer.write_state("/", packed, "pack", s.pressure);
+  io::write_state(writer, "/", packed, "pack", s.pressure);
   writer.set_attribute("/", "void_ratio", r.void_ratio);
   writer.set_attribute("/", "fines_content", r.fines_content);
   if (input.spec) {
@@ -344,7 +344,7 @@ int run_pack_stage(const StageOptions& options) {
   writer.set_attribute("/", "precompression_factor", s.precompression_factor);
   writer.set_attribute("/", "stopped_by", protocols::stop_rule_name(r.stopped_by));
   writer.set_attribute("/", "settle_window_steps", s.settle_window);
-  const protocols::Table trace = pack.convergence();
+  const core::Table trace = pack.convergence();
   writer.write_table("/convergence", trace.columns, trace.rows, trace.units);
   writer.set_attribute("/", "seed", input.spec ? static_cast<std::int64_t>(input.spec->seed) : std::int64_t{-1});
   if (search) {
@@ -368,7 +368,7 @@ int run_pack_stage(const StageOptions& options) {
   // place (as triax-micro does): a reader that finds OUT finds OUT.xdmf.
   io::write_xdmf_beside(options.out, io::state_xdmf_grids("root", "/", packed));
   writer.commit();
-  io::remove_checkpoint(checkpoint_path);
+  remove_checkpoint(checkpoint_path);
 
   // The wall time from the stage's start: the placement counts too.
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -3,11 +3,11 @@
 // pack it isotropically to pack.pressure_kpa (lib/protocols/pack_protocol.hpp
 // documents the config keys).
 //
-// Exit status (through io::run_program): 0 packed and written; 2 bad input
+// Exit status (through run_program): 0 packed and written; 2 bad input
 // (unknown key, value out of range, overlapping imported spheres, a
 // checkpoint of another run on --resume); 1 any other failure, among them
 // no equilibrium within pack.max_steps; 3 stopped by SIGINT/SIGTERM (or
-// io::request_stop()): OUT.checkpoint.h5 holds the state, rerun with
+// request_stop()): OUT.checkpoint.h5 holds the state, rerun with
 // --resume to continue. Only exit 0 writes OUT; an existing OUT survives
 // every other outcome untouched.
 //

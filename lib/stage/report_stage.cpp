@@ -13,10 +13,8 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "io/artifact_file.hpp"
 #include "io/config.hpp"
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
-#include "io/state_file.hpp"
 #include "io/text_file.hpp"
 #include "report/convergence.hpp"
 #include "report/gnuplot.hpp"
@@ -26,6 +24,8 @@
 #include "report/report_tables.hpp"
 #include "report/study_figures.hpp"
 #include "report/study_inputs.hpp"
+#include "stage/program.hpp"
+#include "stage/stage_run.hpp"
 
 namespace triax::stage {
 namespace {
@@ -75,7 +75,7 @@ ReportPaths report_paths(const std::string& out) {
   // "report/" is "report" (a root "/" is its own parent: stop there)
   while (path.filename().empty() && path.has_parent_path() && path.parent_path() != path) path = path.parent_path();
   if (path.extension() == ".h5") {
-    io::check_output_path(out, "the report's numbers (HDF5)");
+    check_output_path(out, "the report's numbers (HDF5)");
     const fs::path folder(io::sibling_path(out, ""));
     refuse_foreign_folder(folder, out);
     return {folder, path, false};
@@ -171,7 +171,7 @@ void publish(const StageOptions& options, const io::Config& config, const Report
     for (const auto& [name, text] : content.files) io::write_text_atomically((temp / name).string(), text);
 
     io::ArtifactWriter writer((paths.artifact_inside ? temp / "report.h5" : paths.artifact).string(),
-                              io::make_provenance(kProgram, config, options.inputs));
+                              make_provenance(kProgram, config, options.inputs));
     content.write_artifact(writer, page.figures);
     if (paths.artifact_inside) {
       writer.commit();
@@ -248,8 +248,8 @@ ReportContent convergence_content(io::Config& config, const StageOptions& option
 }  // namespace
 
 int run_report_stage(const StageOptions& options) {
-  (void)io::use_threads(options.threads);  // serial; validated like every stage's
-  io::Config config = io::load_config(options.config_path, options.sets);
+  (void)use_threads(options.threads);  // serial; validated like every stage's
+  io::Config config = load_config(options.config_path, options.sets);
   const std::string layout = config.get_string("report.layout", "study");
   if (layout != "study" && layout != "convergence")
     throw InputError(config.source() + " (or --set): report.layout is '" + layout +

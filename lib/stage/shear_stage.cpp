@@ -15,16 +15,16 @@
 
 #include "core/input_error.hpp"
 #include "dem/measurements.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/engine_config.hpp"
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
 #include "io/state_file.hpp"
 #include "io/state_xdmf.hpp"
-#include "io/stop_signal.hpp"
 #include "protocols/shear_protocol.hpp"
+#include "stage/checkpoint_file.hpp"
 #include "stage/checkpointed_run.hpp"
+#include "stage/program.hpp"
 #include "stage/settings_keys.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace triax::stage {
 namespace {
@@ -190,10 +190,10 @@ std::unique_ptr<protocols::ShearProtocol> start_shear(const StageOptions& option
                                                       const io::Provenance& provenance) {
   const KeyOfField& keys = shear_keys_of_fields();
   if (options.resume) {
-    io::check_resume(checkpoint_path, provenance);
+    check_resume(checkpoint_path, provenance);
     try {
       return with_keys(keys, config.source(), [&] {
-        return std::make_unique<protocols::ShearProtocol>(io::read_checkpoint(checkpoint_path), k.settings);
+        return std::make_unique<protocols::ShearProtocol>(read_checkpoint(checkpoint_path), k.settings);
       });
     } catch (const std::invalid_argument& e) {
       throw InputError(checkpoint_path + ": " + e.what());
@@ -215,7 +215,7 @@ void write_shear_artifact(const std::string& out, const io::Provenance& provenan
   const dem::System& system = shear.system();
   const dem::FractionCensus census = dem::fraction_census(system.particles());
   io::ArtifactWriter writer(out, provenance);
-  const protocols::Table& history = shear.history();
+  const core::Table& history = shear.history();
   writer.write_table("/history", history.columns, history.rows, history.units);
   writer.set_attribute("/", "stage", "shear");
   writer.set_attribute("/", "input_group", k.state.group);
@@ -243,7 +243,7 @@ void write_shear_artifact(const std::string& out, const io::Provenance& provenan
   std::vector<io::XdmfGrid> grids;
   for (const auto& [name, state] : shear.states()) {
     const std::string group = "/states/" + name;
-    writer.write_state(group, state, "shear", k.settings.confining_pressure);
+    io::write_state(writer, group, state, "shear", k.settings.confining_pressure);
     writer.set_attribute(group, "axial_strain", shear.state_axial_strains().at(name));
     for (io::XdmfGrid& g : io::state_xdmf_grids(name, group, state)) grids.push_back(std::move(g));
   }
@@ -255,7 +255,7 @@ void write_shear_artifact(const std::string& out, const io::Provenance& provenan
 
 // What the run gives, as `key: value` lines on stdout.
 void print_shear_summary(const std::string& out, const protocols::ShearProtocol& shear, const ShearKeys& k) {
-  const protocols::Table& history = shear.history();
+  const core::Table& history = shear.history();
   const std::vector<double>& last = history.rows.back();
   const auto column = [&](const char* name) {
     const auto it = std::find(history.columns.begin(), history.columns.end(), name);
@@ -274,19 +274,19 @@ void print_shear_summary(const std::string& out, const protocols::ShearProtocol&
 }  // namespace
 
 int run_shear_stage(const StageOptions& options) {
-  const int threads = io::use_threads(options.threads);
-  io::Config config = io::load_config(options.config_path, options.sets);
+  const int threads = use_threads(options.threads);
+  io::Config config = load_config(options.config_path, options.sets);
   if (options.inputs.size() != 1)
     throw InputError("--in: triax-shear takes exactly one input (a consolidation artifact or a state file), got " +
                      std::to_string(options.inputs.size()));
-  io::check_output_path(options.out, "the shear test's HDF5 file", options.inputs);
+  check_output_path(options.out, "the shear test's HDF5 file", options.inputs);
   const std::string& input = options.inputs.front();
   const ShearKeys k = read_shear_keys(config, input);
 
-  const io::Provenance provenance = io::make_provenance(kProgram, config, {input});
+  const io::Provenance provenance = make_provenance(kProgram, config, {input});
   const std::string checkpoint_path = io::checkpoint_path_for(options.out);
-  io::refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
-  io::install_stop_handlers();
+  refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
+  install_stop_handlers();
   const std::unique_ptr<protocols::ShearProtocol> shear =
       start_shear(options, config, input, k, checkpoint_path, provenance);
   bool warned = false;
@@ -301,7 +301,7 @@ int run_shear_stage(const StageOptions& options) {
     warn_inertial(shear->max_inertial_number(), k.max_inertial, "(largest recorded)", *shear);
 
   write_shear_artifact(options.out, provenance, *shear, k);
-  io::remove_checkpoint(checkpoint_path);
+  remove_checkpoint(checkpoint_path);
   write_stage_run_record(options, threads, run.wall_seconds, run.steps, *shear, shear->system());
   print_shear_summary(options.out, *shear, k);
   return 0;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "io/stage_run.hpp"
+#include "stage/stage_run.hpp"
 
 namespace triax::stage {
 
@@ -17,7 +17,7 @@ std::vector<std::string> other_sections(const std::vector<std::string>& own, boo
 void write_stage_run_record(const StageOptions& options, int threads, double wall_seconds,
                             std::uint64_t steps_this_run, const protocols::ResumableProtocol& protocol,
                             const dem::System& system) {
-  io::RunFacts facts;
+  RunFacts facts;
   facts.threads = threads;
   facts.wall_seconds = wall_seconds;
   facts.steps = steps_this_run;
@@ -25,7 +25,7 @@ void write_stage_run_record(const StageOptions& options, int threads, double wal
   facts.resumed = options.resume;
   facts.timestep = system.timestep();
   facts.density_scale = system.numerics().density_scale;
-  io::write_run_record(options.out, facts);
+  write_run_record(options.out, facts);
 }
 
 }  // namespace triax::stage

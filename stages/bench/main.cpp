@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/stage_cli.hpp"
-#include "io/program.hpp"
+#include "core/run_program.hpp"
 #include "stage/bench_stage.hpp"
 
 int main(int argc, char** argv) {
@@ -33,6 +33,6 @@ int main(int argc, char** argv) {
   app.add_option("--config", o.config_path, "YAML configuration (material.*, numerics.*)");
   app.add_option("--set", o.sets, "KEY=VALUE override, repeatable");
   return triax::stage::parse_and_run(app, argc, argv, [&] {
-    return triax::io::run_program("triax-bench", [&] { return triax::stage::run_bench_stage(o); });
+    return triax::core::run_program("triax-bench", [&] { return triax::stage::run_bench_stage(o); });
   });
 }

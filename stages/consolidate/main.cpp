@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/stage_cli.hpp"
-#include "io/program.hpp"
+#include "core/run_program.hpp"
 #include "stage/consolidate_stage.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +12,6 @@ int main(int argc, char** argv) {
   CLI::App app{"triax-consolidate: the consolidation path of a specimen and a state at every confining pressure"};
   triax::stage::add_stage_options(app, options, "the specimen state to consolidate (e.g. triax-pack's output)");
   return triax::stage::parse_and_run(app, argc, argv, [&] {
-    return triax::io::run_program("triax-consolidate", [&] { return triax::stage::run_consolidate_stage(options); });
+    return triax::core::run_program("triax-consolidate", [&] { return triax::stage::run_consolidate_stage(options); });
   });
 }

@@ -2,7 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/stage_cli.hpp"
-#include "io/program.hpp"
+#include "core/run_program.hpp"
 #include "stage/pack_stage.hpp"
 
 int main(int argc, char** argv) {
@@ -11,6 +11,6 @@ int main(int argc, char** argv) {
   triax::stage::StageOptions options;
   triax::stage::add_stage_options(app, options, "");
   return triax::stage::parse_and_run(app, argc, argv, [&] {
-    return triax::io::run_program("triax-pack", [&] { return triax::stage::run_pack_stage(options); });
+    return triax::core::run_program("triax-pack", [&] { return triax::stage::run_pack_stage(options); });
   });
 }

@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/stage_cli.hpp"
-#include "io/program.hpp"
+#include "core/run_program.hpp"
 #include "stage/report_stage.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +12,6 @@ int main(int argc, char** argv) {
   triax::stage::add_stage_options(app, options, "artifacts of pack, consolidate, shear, micro and fit (any order)",
                                   /*resumable=*/false);
   return triax::stage::parse_and_run(app, argc, argv, [&] {
-    return triax::io::run_program("triax-report", [&] { return triax::stage::run_report_stage(options); });
+    return triax::core::run_program("triax-report", [&] { return triax::stage::run_report_stage(options); });
   });
 }

@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "core/hash.hpp"
-#include "io/stage_run.hpp"
-#include "io/state_file.hpp"
+#include "io/artifact_file.hpp"
 #include "test_support.hpp"
 
 namespace triax::io {

@@ -114,7 +114,7 @@ void expect_identical(const dem::SystemState& a, const dem::SystemState& b) {
 // A state written to `path` at "/" by a committed writer.
 void write_state_file(const std::string& path, const dem::SystemState& state) {
   ArtifactWriter writer(path, kProvenance);
-  writer.write_state("/", state, "pack", 1.0e4);
+  io::write_state(writer, "/", state, "pack", 1.0e4);
   writer.commit();
 }
 
@@ -151,8 +151,8 @@ TEST_F(StateFileTest, StatesInNamedGroupsRoundTrip) {
   b.run(30);
   {
     ArtifactWriter writer(file("consolidation.h5"), kProvenance);
-    writer.write_state("/states/20000", a.state(), "consolidate", 2.0e4);
-    writer.write_state("/states/100000", b.state(), "consolidate", 1.0e5);
+    io::write_state(writer, "/states/20000", a.state(), "consolidate", 2.0e4);
+    io::write_state(writer, "/states/100000", b.state(), "consolidate", 1.0e5);
     writer.commit();
   }
   expect_identical(read_state(file("consolidation.h5"), "/states/20000"), a.state());
@@ -182,8 +182,8 @@ TEST_F(StateFileTest, EmptyContactListRoundTrips) {
 // Everything an artifact can hold, written in one fixed order.
 void write_full_artifact(const std::string& path, const dem::SystemState& state) {
   ArtifactWriter writer(path, kProvenance);
-  writer.write_state("/", state, "pack", 1.0e4);
-  writer.write_state("/states/10000", state, "consolidate", 1.0e4);
+  io::write_state(writer, "/", state, "pack", 1.0e4);
+  io::write_state(writer, "/states/10000", state, "consolidate", 1.0e4);
   writer.write_table("/history", {"time", "axial_strain"}, {{0.0, 0.0}, {1e-3, 2e-4}, {2e-3, 4e-4}}, {"s", "1"});
   writer.set_attribute("/history", "peak_stress_ratio", 1.25);
   writer.set_attribute("/history", "tests", std::int64_t{3});
@@ -254,7 +254,7 @@ TEST_F(StateFileTest, AFailedRunNeverClobbersTheExistingFile) {
   std::ofstream(path) << "previous result";
   try {
     ArtifactWriter writer(path, kProvenance);
-    writer.write_state("/", random_system(1).state(), "pack", 1.0e4);
+    io::write_state(writer, "/", random_system(1).state(), "pack", 1.0e4);
     throw std::runtime_error("the run fails before commit");
   } catch (const std::runtime_error&) {
   }
@@ -262,7 +262,7 @@ TEST_F(StateFileTest, AFailedRunNeverClobbersTheExistingFile) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1) << "temporary file left";
 
   ArtifactWriter writer(path, kProvenance);
-  writer.write_state("/", random_system(1).state(), "pack", 1.0e4);
+  io::write_state(writer, "/", random_system(1).state(), "pack", 1.0e4);
   writer.commit();
   EXPECT_NO_THROW(read_state(path));
   EXPECT_THROW(writer.set_attribute("/", "late", 1.0), std::logic_error);
@@ -276,7 +276,7 @@ TEST_F(StateFileTest, WriterRefusesMalformedTablesAndStates) {
   dem::SystemState state = random_system(1).state();
   state.history_pairs = {{3, 1}};
   state.history_shear_force = {Vec3::Zero()};
-  EXPECT_THROW(writer.write_state("/", state, "pack", 0.0), std::invalid_argument);
+  EXPECT_THROW(io::write_state(writer, "/", state, "pack", 0.0), std::invalid_argument);
   // An HDF5 failure names the file: the table's group already exists as a dataset.
   writer.write_table("/t", {"a"}, {{1.0}}, {"1"});
   try {

@@ -27,13 +27,14 @@
 #include <vector>
 
 #include "core/input_error.hpp"
-#include "io/data_hash.hpp"
+#include "core/run_program.hpp"
+#include "io/artifact_file.hpp"
 #include "io/config.hpp"
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
-#include "io/state_file.hpp"
-#include "io/stop_signal.hpp"
+#include "io/data_hash.hpp"
 #include "io/text_file.hpp"
+#include "stage/program.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace {
 
@@ -76,7 +77,8 @@ Options parse(int argc, char** argv) {
 
 int run(const Options& o) {
   namespace io = triax::io;
-  io::Config config = io::load_config(o.config, {});
+  namespace stage = triax::stage;
+  io::Config config = stage::load_config(o.config, {});
   const io::Range any{-INFINITY, INFINITY, false, false};
   const double value = config.get_double("fake.value", 1.0, any);
   config.get_string("fake.comment", "");
@@ -96,11 +98,11 @@ int run(const Options& o) {
     if (!(in >> word >> step) || word != "step") throw triax::InputError(checkpoint + ": no checkpoint to resume");
     std::cerr << "triax-fake-stage: resumed at step " << step << std::endl;
   }
-  io::install_stop_handlers();
+  stage::install_stop_handlers();
   while (step < steps) {
     std::this_thread::sleep_for(std::chrono::duration<double>(step_seconds));
     io::write_text_atomically(checkpoint, "step " + std::to_string(++step) + "\n");
-    if (io::stop_requested()) {
+    if (stage::stop_requested()) {
       std::cerr << "triax-fake-stage: stopped at step " << step << std::endl;
       return 3;
     }
@@ -125,7 +127,7 @@ int run(const Options& o) {
     writer.set_attribute("/series", "scale", total);
   }
   writer.commit();
-  io::remove_checkpoint(checkpoint);
+  stage::remove_checkpoint(checkpoint);
   io::write_text_atomically(io::run_record_path_for(o.out),
                             "pid: " + std::to_string(::getpid()) + "\nthreads: " + std::to_string(o.threads) + "\n");
   return 0;
@@ -134,5 +136,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return triax::io::run_program("triax-fake-stage", [&] { return run(parse(argc, argv)); });
+  return triax::core::run_program("triax-fake-stage", [&] { return run(parse(argc, argv)); });
 }

@@ -12,7 +12,6 @@
 #include <thread>
 
 #include "io/data_hash.hpp"
-#include "io/stage_run.hpp"
 #include "pipeline/commands.hpp"
 #include "pipeline/job.hpp"
 #include "runner_test_support.hpp"

@@ -15,13 +15,13 @@
 #include <map>
 #include <sstream>
 
+#include "io/artifact_file.hpp"
 #include "io/artifact_values.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/data_hash.hpp"
-#include "io/state_file.hpp"
 #include "io/xdmf_check.hpp"
 #include "report/gnuplot.hpp"
 #include "report/published.hpp"
+#include "stage/checkpoint_file.hpp"
 
 namespace triax::report {
 namespace {

@@ -10,7 +10,7 @@
 namespace triax::report::testing {
 
 inline NamedTable table(std::vector<std::string> columns, std::vector<std::vector<double>> rows) {
-  protocols::Table t;
+  core::Table t;
   t.columns = columns;
   t.units.assign(columns.size(), "1");
   t.rows = std::move(rows);

@@ -1,5 +1,6 @@
 // triax-consolidate: the consolidation path of a small packed specimen, its
 // states, resume and thread independence byte for byte, and bad input.
+#include "core/run_program.hpp"
 #include "stage/consolidate_stage.hpp"
 #include "stage/fit_stage.hpp"
 
@@ -16,16 +17,16 @@
 
 #include "dem/measurements.hpp"
 #include "dem/system.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
 #include "io/state_file.hpp"
-#include "io/stop_signal.hpp"
 #include "io/text_file.hpp"
 #include "io/xdmf_check.hpp"
 #include "protocols/isotropic_compression.hpp"
 #include "protocols/specimen.hpp"
+#include "stage/checkpoint_file.hpp"
+#include "stage/program.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace triax::stage {
 namespace {
@@ -81,7 +82,7 @@ struct PackedInput {
 const PackedInput& packed_input() {
   static const PackedInput input = [] {
     PackedInput made;
-    io::use_threads(1);  // the machine is shared; the runs below set their own count
+    stage::use_threads(1);  // the machine is shared; the runs below set their own count
     made.path = (test_dir("input") / "pack.h5").string();
     protocols::SpecimenSpec spec;
     spec.fines_content = 0.1;
@@ -100,7 +101,7 @@ const PackedInput& packed_input() {
     const protocols::CompressionResult result = protocols::compress_isotropically(system, settings);
     if (!result.converged) throw std::runtime_error("consolidate_test: the test input did not reach 10 kPa");
     io::ArtifactWriter writer(made.path, io::Provenance{"triax-test-pack", "test", "", {}});
-    writer.write_state("/", system.state(), "pack", 10e3);
+    io::write_state(writer, "/", system.state(), "pack", 10e3);
     writer.commit();
     return made;
   }();
@@ -118,7 +119,7 @@ const std::string& loose_input() {
     const protocols::PlacedSpecimen placed = protocols::place_random(spec);
     const dem::System system(placed.particles, placed.walls, dem::Material{}, dem::Numerics{});
     io::ArtifactWriter writer(made, io::Provenance{"triax-test-pack", "test", "", {}});
-    writer.write_state("/", system.state(), "pack", 10e3);
+    io::write_state(writer, "/", system.state(), "pack", 10e3);
     writer.commit();
     return made;
   }();
@@ -147,7 +148,7 @@ Outcome run_stage(const StageOptions& options) {
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   Outcome outcome;
-  outcome.status = io::run_program("triax-consolidate", [&] { return run_consolidate_stage(options); });
+  outcome.status = core::run_program("triax-consolidate", [&] { return run_consolidate_stage(options); });
   outcome.errors = ::testing::internal::GetCapturedStderr();
   ::testing::internal::GetCapturedStdout();
   return outcome;
@@ -170,7 +171,7 @@ double root_double_attribute(const std::string& path, const std::string& name) {
   return io::hdf5::read_double_attribute(file.get(), name);
 }
 
-std::size_t column(const protocols::Table& table, const std::string& name) {
+std::size_t column(const core::Table& table, const std::string& name) {
   for (std::size_t c = 0; c < table.columns.size(); ++c)
     if (table.columns[c] == name) return c;
   ADD_FAILURE() << "no column " << name;
@@ -179,7 +180,7 @@ std::size_t column(const protocols::Table& table, const std::string& name) {
 
 TEST(ConsolidateStage, VoidRatioFallsWithPressureAndEveryStateHoldsItsPressure) {
   const std::string& out = reference_run();
-  const protocols::Table table = io::read_table(out, "/consolidation");
+  const core::Table table = io::read_table(out, "/consolidation");
   ASSERT_EQ(table.rows.size(), kPressuresKpa.size());
   const std::size_t pressure = column(table, "pressure"), e = column(table, "void_ratio"),
                     ubf = column(table, "unbalanced_ratio"), e_skel = column(table, "skeleton_void_ratio");
@@ -247,13 +248,13 @@ TEST(ConsolidateStage, ResumedRunEqualsUninterruptedByteForByte) {
   Outcome outcome;
   // A stop request before each run stops it after its first chunk of steps.
   for (;;) {
-    io::request_stop();
+    stage::request_stop();
     outcome = run_stage(options);
-    io::clear_stop_request();
+    stage::clear_stop_request();
     if (outcome.status != 3) break;
     ++stops;
     ASSERT_TRUE(fs::exists(checkpoint));
-    const protocols::ProtocolCheckpoint c = io::read_checkpoint(checkpoint);
+    const protocols::ProtocolCheckpoint c = stage::read_checkpoint(checkpoint);
     const double reached = c.scalars.at("pressure_index");
     if (reached >= 1 && reached < static_cast<double>(kPressuresKpa.size()) && c.scalars.at("compression_steps") > 0) {
       stopped_mid_pressure_with_rows = true;
@@ -300,7 +301,7 @@ TEST(ConsolidateStage, TheArtifactNamesItsStageAndFitSaysWhichItGot) {
   o.out = (test_dir("fit_on_consolidation") / "fit.h5").string();
   o.quiet = true;
   ::testing::internal::CaptureStderr();
-  const int status = io::run_program("triax-fit", [&] { return run_fit_stage(o); });
+  const int status = core::run_program("triax-fit", [&] { return run_fit_stage(o); });
   const std::string errors = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(status, 2);
   EXPECT_NE(errors.find("a \"consolidate\" artifact, not a shear test"), std::string::npos) << errors;

@@ -14,10 +14,11 @@
 #include "../fit/synthetic_peaks.hpp"
 #include "../io/test_support.hpp"
 #include "core/input_error.hpp"
-#include "io/checkpoint_file.hpp"
-#include "io/program.hpp"
-#include "io/state_file.hpp"
+#include "core/run_program.hpp"
+#include "io/artifact_file.hpp"
+#include "stage/checkpoint_file.hpp"
 #include "stage/fit_stage.hpp"
+#include "stage/program.hpp"
 
 namespace triax {
 namespace {
@@ -162,7 +163,7 @@ TEST_F(FitStage, RefusesUnknownKeysBadValuesAndOtherArtifacts) {
   o = options({csv, pack}, "fit2.h5");
   EXPECT_NE(error_of([&] { stage::run_fit_stage(o); }).find(pack + ": a \"pack\" artifact"), std::string::npos);
   // Bad input is exit status 2 through the program wrapper.
-  EXPECT_EQ(io::run_program("triax-fit", [&] { return stage::run_fit_stage(o); }), 2);
+  EXPECT_EQ(core::run_program("triax-fit", [&] { return stage::run_fit_stage(o); }), 2);
   EXPECT_FALSE(std::filesystem::exists(o.out));
   o = options({csv}, "no_such_dir/fit.h5");
   EXPECT_NE(error_of([&] { stage::run_fit_stage(o); }).find("does not exist"), std::string::npos);
@@ -209,7 +210,7 @@ TEST_F(FitStage, SkipModeListsUndeterminedGroupsInFitYamlAndFitH5) {
   EXPECT_EQ(io::read_double_attribute(o.out, "/eq9_undetermined/0", "points"), 10.0);
   EXPECT_EQ(io::read_string_attribute(o.out, "/eq9_undetermined/0", "reason"), refused);
   EXPECT_NEAR(io::read_double_attribute(o.out, "/eq9/2", "fines_content"), 0.15, 1e-12);  // k over the determined
-  const protocols::Table table = io::read_table(o.out, "/peaks");
+  const core::Table table = io::read_table(o.out, "/peaks");
   ASSERT_EQ(table.rows.size(), 70u);
   for (const std::vector<double>& row : table.rows) {
     const bool bad = row[0] == 0.1;
@@ -233,7 +234,7 @@ TEST_F(FitStage, SkipModeSucceedsWhenNothingIsDetermined) {
                                                                              fit::testing::kStudyPressuresKpa));
   stage::StageOptions o = options({csv}, "fit.h5");
   o.sets = {"fit.undetermined=skip"};
-  EXPECT_EQ(io::run_program("triax-fit", [&] { return stage::run_fit_stage(o); }), 0);
+  EXPECT_EQ(core::run_program("triax-fit", [&] { return stage::run_fit_stage(o); }), 0);
   const YAML::Node yaml = YAML::LoadFile(file("fit.yaml"));
   EXPECT_TRUE(yaml["eq10"].IsNull());
   EXPECT_NE(yaml["eq10_skipped"].as<std::string>().find("Eq. 10 (20 peaks)"), std::string::npos);

@@ -13,13 +13,14 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "core/run_program.hpp"
 #include "dem/linear_contact.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"
-#include "io/program.hpp"
 #include "io/state_file.hpp"
 #include "io/xdmf_check.hpp"
+#include "stage/checkpoint_file.hpp"
 #include "stage/micro_stage.hpp"
+#include "stage/program.hpp"
 
 namespace triax {
 namespace {
@@ -79,17 +80,17 @@ Inputs write_inputs(const fs::path& dir) {
   in.consolidation = (dir / "consolidation.h5").string();
   {
     io::ArtifactWriter w(in.consolidation, kProvenance);
-    w.write_state("/states/20000", s, "consolidate", 20e3);
-    w.write_state("/states/10000", s, "consolidate", 10e3);
+    io::write_state(w, "/states/20000", s, "consolidate", 20e3);
+    io::write_state(w, "/states/10000", s, "consolidate", 10e3);
     w.commit();
   }
   in.shear = (dir / "shear.h5").string();
   {
     io::ArtifactWriter w(in.shear, kProvenance);
     w.write_table("/history", {"axial_strain"}, {{0.0}, {0.05}}, {"1"});
-    w.write_state("/states/axial_strain_0.05", s, "shear", 20e3);
+    io::write_state(w, "/states/axial_strain_0.05", s, "shear", 20e3);
     w.set_attribute("/states/axial_strain_0.05", "axial_strain", 0.05);
-    w.write_state("/states/peak", s, "shear", 20e3);
+    io::write_state(w, "/states/peak", s, "shear", 20e3);
     w.set_attribute("/states/peak", "axial_strain", 0.03);
     w.commit();
   }
@@ -108,7 +109,7 @@ stage::StageOptions options_for(std::vector<std::string> in, const fs::path& out
 int run_stage(const stage::StageOptions& o, std::string* error_text = nullptr) {
   ::testing::internal::CaptureStderr();
   ::testing::internal::CaptureStdout();
-  const int code = io::run_program("triax-micro", [&] { return stage::run_micro_stage(o); });
+  const int code = core::run_program("triax-micro", [&] { return stage::run_micro_stage(o); });
   const std::string err = ::testing::internal::GetCapturedStderr();
   (void)::testing::internal::GetCapturedStdout();
   if (error_text) *error_text = err;
@@ -133,7 +134,7 @@ TEST(MicroStage, PressedBlockGivesItsKnownFabricAndStress) {
   ASSERT_EQ(run_stage(options_for({in.consolidation, in.shear}, out)), 0);
 
   // By pressure, then strain: the peak (3 %) before 5 %.
-  const protocols::Table summary = io::read_table(out, "/summary");
+  const core::Table summary = io::read_table(out, "/summary");
   ASSERT_EQ(summary.rows.size(), 4u);
   const std::vector<std::string> groups = {"/states/0/10000", "/states/0/20000", "/states/1/peak",
                                            "/states/1/axial_strain_0.05"};
@@ -257,7 +258,7 @@ TEST(MicroStage, AStateWithoutContactsHasNoForceChainGrid) {
   const std::string state = (dir / "apart.h5").string();
   {
     io::ArtifactWriter w(state, kProvenance);
-    w.write_state("/", s, "pack", 10e3);
+    io::write_state(w, "/", s, "pack", 10e3);
     w.commit();
   }
   const std::string out = (dir / "micro.h5").string();
@@ -277,7 +278,7 @@ TEST(MicroStage, IterativeRuleAndThresholdAreKeys) {
   const std::string out = (dir / "micro.h5").string();
   // With 7 contacts required everybody is a rattler.
   ASSERT_EQ(run_stage(options_for({in.consolidation}, out, {"micro.rattler_min_contacts=7", "micro.rattler_iterative=true"})), 0);
-  const protocols::Table summary = io::read_table(out, "/summary");
+  const core::Table summary = io::read_table(out, "/summary");
   const auto c = static_cast<std::size_t>(std::find(summary.columns.begin(), summary.columns.end(), "rattler_fraction") -
                                           summary.columns.begin());
   EXPECT_DOUBLE_EQ(summary.rows[0][c], 1.0);

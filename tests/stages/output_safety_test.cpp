@@ -10,13 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
-#include "io/stop_signal.hpp"
+#include "core/run_program.hpp"
 #include "stage/consolidate_stage.hpp"
 #include "stage/micro_stage.hpp"
 #include "stage/pack_stage.hpp"
+#include "stage/program.hpp"
 #include "stage/shear_stage.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace triax::stage {
 namespace {
@@ -56,7 +57,7 @@ Outcome run(const char* program, Stage stage, const StageOptions& o) {
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   Outcome outcome;
-  outcome.status = io::run_program(program, [&] { return stage(o); });
+  outcome.status = core::run_program(program, [&] { return stage(o); });
   outcome.errors = ::testing::internal::GetCapturedStderr();
   ::testing::internal::GetCapturedStdout();
   return outcome;
@@ -102,9 +103,9 @@ TEST(OutputSafety, AForgottenResumeNeverDiscardsTheCheckpoint) {
   const fs::path dir = test_dir("forgotten_resume");
   const fs::path out = dir / "pack.h5";
   const std::vector<std::string> sets = {"specimen.coarse_count=30", "pack.unbalanced_ratio_limit=1e-3"};
-  io::request_stop();
+  stage::request_stop();
   const Outcome stopped = run("triax-pack", run_pack_stage, options(out, {}, sets));
-  io::clear_stop_request();
+  stage::clear_stop_request();
   ASSERT_EQ(stopped.status, 3) << stopped.errors;
   const std::string checkpoint = io::checkpoint_path_for(out.string());
   const std::string kept = bytes_of(checkpoint);

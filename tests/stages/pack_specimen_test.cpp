@@ -11,12 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "core/run_program.hpp"
 #include "io/hdf5.hpp"
-#include "io/program.hpp"
 #include "io/state_file.hpp"
-#include "io/stop_signal.hpp"
 #include "protocols/specimen.hpp"
 #include "stage/pack_stage.hpp"
+#include "stage/program.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace triax::stage {
 namespace {
@@ -47,7 +48,7 @@ Outcome pack(const std::string& out, std::vector<std::string> sets) {
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   Outcome outcome;
-  outcome.status = io::run_program("triax-pack", [&] { return run_pack_stage(o); });
+  outcome.status = core::run_program("triax-pack", [&] { return run_pack_stage(o); });
   outcome.errors = ::testing::internal::GetCapturedStderr();
   ::testing::internal::GetCapturedStdout();
   return outcome;
@@ -182,11 +183,11 @@ TEST(PackSpecimen, TargetSearchResumedAfterEveryChunkEqualsUninterrupted) {
   o.checkpoint_seconds = 0;
   int status = 3, runs = 0;
   for (; status == 3 && runs < 1000; ++runs) {
-    io::request_stop();
+    stage::request_stop();
     ::testing::internal::CaptureStdout();
-    status = io::run_program("triax-pack", [&] { return run_pack_stage(o); });
+    status = core::run_program("triax-pack", [&] { return run_pack_stage(o); });
     ::testing::internal::GetCapturedStdout();
-    io::clear_stop_request();
+    stage::clear_stop_request();
     o.resume = true;
   }
   ASSERT_EQ(status, 0);

@@ -1,6 +1,7 @@
 // triax-pack: the void ratio of a frictionless monodisperse packing, the
 // achieved fines content, overlaps in the packed state, an imported
 // specimen, resume and thread independence byte for byte, and bad input.
+#include "core/run_program.hpp"
 #include "stage/pack_stage.hpp"
 
 #include <gtest/gtest.h>
@@ -20,16 +21,16 @@
 #include <unistd.h>
 
 #include "dem/system.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"
-#include "io/program.hpp"
 #include "io/sphere_csv.hpp"
-#include "io/stage_run.hpp"
 #include "io/state_file.hpp"
-#include "io/stop_signal.hpp"
 #include "io/text_file.hpp"
 #include "io/xdmf_check.hpp"
 #include "protocols/specimen.hpp"
+#include "stage/checkpoint_file.hpp"
+#include "stage/program.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace triax::stage {
 namespace {
@@ -74,7 +75,7 @@ Outcome run_stage(const StageOptions& options) {
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   Outcome outcome;
-  outcome.status = io::run_program("triax-pack", [&] { return run_pack_stage(options); });
+  outcome.status = core::run_program("triax-pack", [&] { return run_pack_stage(options); });
   outcome.errors = ::testing::internal::GetCapturedStderr();
   outcome.output = ::testing::internal::GetCapturedStdout();
   return outcome;
@@ -145,7 +146,7 @@ TEST(PackStage, WritesThePackedStateWithItsSummary) {
   EXPECT_EQ(root_string(out, "stopped_by"), "unbalanced_ratio");
 
   // The convergence trace: every check of both stages, the last one the state written.
-  const protocols::Table trace = io::read_table(out, "/convergence");
+  const core::Table trace = io::read_table(out, "/convergence");
   ASSERT_EQ(trace.columns, (std::vector<std::string>{"step", "stage", "unbalanced_ratio", "void_ratio",
                                                       "mean_wall_stress", "worst_wall_error"}));
   ASSERT_FALSE(trace.rows.empty());
@@ -182,7 +183,7 @@ TEST(PackStage, SettledVoidRatioRuleStopsWhereTheVoidRatioHolds) {
   EXPECT_GE(ratio, 1e-5);
   EXPECT_LT(ratio, 1e-4);
 
-  const protocols::Table trace = io::read_table(out, "/convergence");
+  const core::Table trace = io::read_table(out, "/convergence");
   const double end = trace.rows.back()[0];
   EXPECT_EQ(end, static_cast<double>(root_count(out, "pack_steps")));
   double lo = INFINITY, hi = -INFINITY;
@@ -217,9 +218,9 @@ TEST(PackStage, SettledVoidRatioRuleStopsWhereTheVoidRatioHolds) {
   o.checkpoint_seconds = 0;
   int pieces = 0;
   for (Outcome piece;; ++pieces) {
-    io::request_stop();
+    stage::request_stop();
     piece = run_stage(o);
-    io::clear_stop_request();
+    stage::clear_stop_request();
     if (piece.status == 0) break;
     ASSERT_EQ(piece.status, 3) << piece.errors;
     o.resume = true;
@@ -232,7 +233,7 @@ TEST(PackStage, SettledVoidRatioRuleStopsWhereTheVoidRatioHolds) {
 // 1e8 spheres need ~190 GiB: refused at once (exit 2) with the need and
 // what the machine has, before anything is placed or written.
 TEST(PackStage, ASpecimenTooLargeForThisMachineIsRefusedBeforePlacing) {
-  const std::optional<double> available = io::available_memory_bytes();
+  const std::optional<double> available = stage::available_memory_bytes();
   if (!available || *available > protocols::pack_memory_estimate(100000000))
     GTEST_SKIP() << "this machine could hold 1e8 spheres";
   const fs::path dir = test_dir("too_large");
@@ -252,9 +253,9 @@ TEST(PackStage, ASpecimenTooLargeForThisMachineIsRefusedBeforePlacing) {
 TEST(PackStage, AStopWhilePlacingExitsThreeAndWritesNothing) {
   const fs::path dir = test_dir("stop_placing");
   const std::string out = (dir / "pack.h5").string();
-  io::request_stop();
+  stage::request_stop();
   const Outcome outcome = run_stage(options_for(out, {"specimen.coarse_count=70000"}));
-  io::clear_stop_request();
+  stage::clear_stop_request();
   EXPECT_EQ(outcome.status, 3) << outcome.errors;
   EXPECT_NE(outcome.errors.find("stopped while placing the spheres (65536 of 70000 placed); nothing was written"),
             std::string::npos)
@@ -364,18 +365,18 @@ TEST(PackStage, ResumedRunEqualsUninterruptedByteForByte) {
   const std::string out = (dir / "pack.h5").string();
   StageOptions o = options_for(out, kBinarySets);
   o.checkpoint_seconds = 0;
-  io::request_stop();
+  stage::request_stop();
   const Outcome first = run_stage(o);
-  io::clear_stop_request();
+  stage::clear_stop_request();
   ASSERT_EQ(first.status, 3) << first.errors;
   EXPECT_NE(first.errors.find(io::checkpoint_path_for(out)), std::string::npos) << first.errors;  // stderr, as every stage
   ASSERT_TRUE(fs::exists(io::checkpoint_path_for(out)));
   EXPECT_FALSE(fs::exists(out));
 
   o.resume = true;
-  io::request_stop();
+  stage::request_stop();
   const Outcome second = run_stage(o);
-  io::clear_stop_request();
+  stage::clear_stop_request();
   ASSERT_EQ(second.status, 3) << second.errors;
 
   const Outcome last = run_stage(o);
@@ -389,9 +390,9 @@ TEST(PackStage, ResumeRefusesACheckpointOfOtherParameters) {
   const fs::path dir = test_dir("resume_other");
   const std::string out = (dir / "pack.h5").string();
   StageOptions o = options_for(out, kBinarySets);
-  io::request_stop();
+  stage::request_stop();
   const Outcome first = run_stage(o);
-  io::clear_stop_request();
+  stage::clear_stop_request();
   ASSERT_EQ(first.status, 3) << first.errors;
   o.sets.push_back("pack.pressure_kpa=20");
   o.resume = true;
@@ -416,7 +417,7 @@ TEST(PackStage, TwoThreadsEqualOneThreadByteForByte) {
   const Outcome first = run_stage(one);
   ASSERT_EQ(first.status, 0) << first.errors;
   const Outcome second = run_stage(two);
-  io::use_threads(1);
+  stage::use_threads(1);
   ASSERT_EQ(second.status, 0) << second.errors;
   EXPECT_GT(root_count(one.out, "pack_steps"), 2000u);  // more than one chunk of steps
   EXPECT_TRUE(bytes_of(one.out) == bytes_of(two.out)) << "2-thread artifact differs from the 1-thread one";

@@ -11,19 +11,20 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "core/run_program.hpp"
 #include "dem/measurements.hpp"
 #include "dem/system.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/hdf5.hpp"
-#include "io/program.hpp"
-#include "io/stage_run.hpp"
 #include "io/state_file.hpp"
-#include "io/stop_signal.hpp"
 #include "io/xdmf_check.hpp"
 #include "protocols/isotropic_compression.hpp"
 #include "protocols/shear_protocol.hpp"
 #include "protocols/specimen.hpp"
+#include "stage/checkpoint_file.hpp"
+#include "stage/program.hpp"
 #include "stage/shear_stage.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace triax {
 namespace {
@@ -102,8 +103,8 @@ const dem::SystemState& quick_specimen() {
 std::string write_consolidation(const fs::path& dir, const dem::SystemState& specimen) {
   const std::string path = (dir / "consolidation.h5").string();
   io::ArtifactWriter writer(path, kTestProvenance);
-  writer.write_state("/states/100000", specimen, "consolidate", 100e3);
-  writer.write_state("/states/20000", specimen, "consolidate", 20e3);
+  io::write_state(writer, "/states/100000", specimen, "consolidate", 100e3);
+  io::write_state(writer, "/states/20000", specimen, "consolidate", 20e3);
   writer.commit();
   return path;
 }
@@ -112,7 +113,7 @@ std::string write_consolidation(const fs::path& dir, const dem::SystemState& spe
 std::string write_single_state(const fs::path& dir, const dem::SystemState& specimen) {
   const std::string path = (dir / "state.h5").string();
   io::ArtifactWriter writer(path, kTestProvenance);
-  writer.write_state("/", specimen, "consolidate", 100e3);
+  io::write_state(writer, "/", specimen, "consolidate", 100e3);
   writer.commit();
   return path;
 }
@@ -137,7 +138,7 @@ stage::StageOptions options_for(const std::string& in, const fs::path& out, std:
 int run_stage(const stage::StageOptions& o, std::string* error_text = nullptr) {
   ::testing::internal::CaptureStderr();
   ::testing::internal::CaptureStdout();
-  const int code = io::run_program("triax-shear", [&] { return stage::run_shear_stage(o); });
+  const int code = core::run_program("triax-shear", [&] { return stage::run_shear_stage(o); });
   const std::string err = ::testing::internal::GetCapturedStderr();
   (void)::testing::internal::GetCapturedStdout();
   if (error_text) *error_text = err;
@@ -152,7 +153,7 @@ double root_attribute(const std::string& path, const std::string& name) {
 }
 
 // Column `name` of a table.
-std::vector<double> column(const protocols::Table& t, const std::string& name) {
+std::vector<double> column(const core::Table& t, const std::string& name) {
   const auto it = std::find(t.columns.begin(), t.columns.end(), name);
   EXPECT_NE(it, t.columns.end()) << name;
   std::vector<double> v;
@@ -178,7 +179,7 @@ TEST(ShearStage, DenseSpecimenContractsThenDilatesWithAPeakInThePhysicalRange) {
   // The stage warns: I > 1e-4 is not quasi-static.
   EXPECT_NE(err.find("inertial number"), std::string::npos) << err;
 
-  const protocols::Table h = io::read_table(out.string(), "/history");
+  const core::Table h = io::read_table(out.string(), "/history");
   // Default record interval final / 500: a row at the start and 500 more.
   EXPECT_EQ(h.rows.size(), 501u);
   const auto ea = column(h, "axial_strain"), ev = column(h, "volumetric_strain"), eta = column(h, "stress_ratio");
@@ -257,7 +258,7 @@ TEST(ShearStage, QuasiStaticShearHoldsTheLateralStressAndWallsMatchContacts) {
   EXPECT_EQ(err.find("inertial number"), std::string::npos) << err;
   EXPECT_EQ(root_attribute(out.string(), "confining_pressure"), 100e3);
 
-  const protocols::Table h = io::read_table(out.string(), "/history");
+  const core::Table h = io::read_table(out.string(), "/history");
   ASSERT_EQ(h.rows.size(), 31u);
   const auto lateral = column(h, "lateral_stress_error"), eta = column(h, "stress_ratio"),
              etac = column(h, "stress_ratio_contacts"), inertial = column(h, "inertial_number");
@@ -288,14 +289,14 @@ TEST(ShearStage, ResumedRunEqualsUninterruptedByteForByte) {
 
   stage::StageOptions o = options_for(in, dir / "resumed.h5", sets);
   const std::string checkpoint = io::checkpoint_path_for(o.out);
-  io::request_stop();
+  stage::request_stop();
   std::string err;
   const int stopped = run_stage(o, &err);
-  io::clear_stop_request();
+  stage::clear_stop_request();
   ASSERT_EQ(stopped, 3) << err;
   EXPECT_NE(err.find(checkpoint), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(o.out));
-  const protocols::ProtocolCheckpoint c = io::read_checkpoint(checkpoint);
+  const protocols::ProtocolCheckpoint c = stage::read_checkpoint(checkpoint);
   EXPECT_EQ(c.scalars.at("steps"), 2000.0);
   EXPECT_LT(c.scalars.at("steps"), c.scalars.at("total_steps"));
   EXPECT_EQ(c.states.count("axial_strain_0.003"), 1u);
@@ -335,7 +336,7 @@ TEST(ShearStage, OneThreadEqualsTwoThreads) {
   const std::string in = (dir / "loose.h5").string();
   {
     io::ArtifactWriter writer(in, kTestProvenance);
-    writer.write_state("/", system.state(), "consolidate", 100e3);
+    io::write_state(writer, "/", system.state(), "consolidate", 100e3);
     writer.commit();
   }
   // 371 steps: short, because on a loaded machine every one of the ~3
@@ -497,9 +498,9 @@ TEST(ShearStage, AFailedOrStoppedRunLeavesAnExistingOutputAlone) {
   EXPECT_EQ(run_stage(options_for(in, out, {"shear.no_such_key=1"})), 2);
   EXPECT_EQ(bytes_of(out), before);
 
-  io::request_stop();
+  stage::request_stop();
   const int code = run_stage(options_for(in, out, {"shear.strain_rate_per_s=29", "shear.final_axial_strain=0.01"}));
-  io::clear_stop_request();
+  stage::clear_stop_request();
   EXPECT_EQ(code, 3);
   EXPECT_EQ(bytes_of(out), before);
   // Nothing half-written is left beside it: the input, the old output, the checkpoint.

@@ -24,12 +24,10 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"dem", {"core"}},
     {"analysis", {"core", "dem"}},
     {"protocols", {"core", "dem", "analysis"}},
-    // io serialises states; run_loop and checkpoint_file (stage runtime,
-    // to move to lib/stage) still read protocols/resumable.hpp.
-    {"io", {"core", "dem", "protocols"}},
+    // io serialises states (dem) and knows no protocol.
+    {"io", {"core", "dem"}},
     {"fit", {"core", "io"}},
-    // study_inputs.hpp keeps /history as a protocols::Table.
-    {"report", {"core", "io", "fit", "protocols"}},
+    {"report", {"core", "io", "fit"}},
     {"pipeline", {"core", "io"}},
     {"stage", {"core", "dem", "analysis", "protocols", "io", "fit", "report"}},
 };

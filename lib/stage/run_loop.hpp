@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <string>
 
-#include "io/progress.hpp"
-#include "io/state_file.hpp"
+#include "io/artifact_file.hpp"
 #include "protocols/resumable.hpp"
+#include "stage/progress.hpp"
 
-namespace triax::io {
+namespace triax::stage {
 
 struct RunLoopOptions {
   std::string checkpoint_path;               // e.g. OUT.checkpoint.h5
@@ -19,7 +19,7 @@ struct RunLoopOptions {
   // still on a signal).
   double checkpoint_interval_seconds = 600;
   std::uint64_t chunk_steps = 2000;          // steps between looks at the clock and the stop flag
-  Provenance provenance;                     // stored in the checkpoint
+  io::Provenance provenance;                  // stored in the checkpoint
 };
 
 enum class RunOutcome { finished, stopped };
@@ -31,4 +31,4 @@ enum class RunOutcome { finished, stopped };
 RunOutcome run_resumable(protocols::ResumableProtocol& protocol, const RunLoopOptions& options,
                          ProgressLine& progress);
 
-}  // namespace triax::io
+}  // namespace triax::stage

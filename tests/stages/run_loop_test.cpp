@@ -1,4 +1,4 @@
-#include "io/run_loop.hpp"
+#include "stage/run_loop.hpp"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -10,17 +10,22 @@
 #include <random>
 #include <string>
 
+#include "core/hash.hpp"
 #include "core/input_error.hpp"
 #include "dem/system.hpp"
-#include "io/checkpoint_file.hpp"
-#include "core/hash.hpp"
 #include "io/content_hash.hpp"
 #include "io/data_hash.hpp"
-#include "io/stage_run.hpp"
-#include "io/stop_signal.hpp"
+#include "io/state_file.hpp"
+#include "io/test_support.hpp"
+#include "stage/checkpoint_file.hpp"
+#include "stage/stage_run.hpp"
+#include "stage/stop_signal.hpp"
 
-namespace triax::io {
+namespace triax::stage {
 namespace {
+
+// The files these runs write and read back are io's.
+using namespace triax::io;
 
 namespace fs = std::filesystem;
 using dem::Vec3;
@@ -74,8 +79,8 @@ class ServoRun : public protocols::ResumableProtocol {
   // The run's result, as a stage would write it.
   void write_result(const std::string& path) const {
     ArtifactWriter writer(path, {"triax-test", "v0", "", {}});
-    writer.write_state("/", system_.state(), "servo-run", 1e4);
-    if (halfway_) writer.write_state("/states/half", *halfway_, "servo-run", 1e4);
+    io::write_state(writer, "/", system_.state(), "servo-run", 1e4);
+    if (halfway_) io::write_state(writer, "/states/half", *halfway_, "servo-run", 1e4);
     writer.write_table("/history", history_.columns, history_.rows, history_.units);
     writer.commit();
   }
@@ -100,7 +105,7 @@ class ServoRun : public protocols::ResumableProtocol {
 
   dem::System system_;
   std::uint64_t steps_ = 0;
-  protocols::Table history_;
+  core::Table history_;
   std::optional<dem::SystemState> halfway_;
   std::optional<std::uint64_t> stop_at_;
   mutable int checkpoints_taken_ = 0;
@@ -111,15 +116,7 @@ std::string bytes_of(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-template <typename Action>
-std::string error_of(Action action) {
-  try {
-    action();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
-}
+using io::testing::error_of;
 
 class RunLoopTest : public ::testing::Test {
  protected:
@@ -295,4 +292,4 @@ TEST_F(RunLoopTest, RunRecordSitsBesideTheArtifact) {
 }
 
 }  // namespace
-}  // namespace triax::io
+}  // namespace triax::stage

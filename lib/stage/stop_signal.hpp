@@ -1,7 +1,7 @@
 #pragma once
 // SIGINT and SIGTERM ask a long run to stop: the run loop notices between
 // chunks of steps, writes a checkpoint and exits cleanly.
-namespace triax::io {
+namespace triax::stage {
 
 void install_stop_handlers();
 bool stop_requested();
@@ -9,4 +9,4 @@ bool stop_requested();
 void request_stop();
 void clear_stop_request();
 
-}  // namespace triax::io
+}  // namespace triax::stage

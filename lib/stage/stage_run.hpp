@@ -3,23 +3,17 @@
 // the provenance of its artifact, refuse to resume from a checkpoint made
 // for another run, and record the run facts that must stay out of the
 // hashed artifact (INTERFACES.md, Provenance).
-//
-// Files beside an artifact OUT (a trailing ".h5" is dropped first, so
-// shear.h5 has shear.checkpoint.h5 and shear.run.yaml):
-//   OUT.checkpoint.h5  the interrupted run's checkpoint (checkpoint_file.hpp)
-//   OUT.run.yaml       the run record: host, threads, seconds, rates
+// The files beside the artifact are io/artifact_paths.hpp's.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "io/artifact_file.hpp"
+#include "io/artifact_paths.hpp"
 #include "io/config.hpp"
-#include "io/state_file.hpp"
 
-namespace triax::io {
-
-std::string checkpoint_path_for(const std::string& out_path);
-std::string run_record_path_for(const std::string& out_path);
+namespace triax::stage {
 
 // MemAvailable of /proc/meminfo, bytes; none where it cannot be read.
 std::optional<double> available_memory_bytes();
@@ -27,7 +21,7 @@ std::optional<double> available_memory_bytes();
 // program_version is the build's `git describe` (fixed at configure time,
 // so reruns of one build hash equal); parameters the resolved YAML of the
 // keys read so far (read them all first); one core::file_hash per input.
-Provenance make_provenance(const std::string& program, const Config& config,
+io::Provenance make_provenance(const std::string& program, const io::Config& config,
                            const std::vector<std::string>& input_paths);
 
 // The facts of one run (of this process: a resumed run counts only the
@@ -62,7 +56,7 @@ void remove_checkpoint(const std::string& checkpoint_path);
 // InputError unless the checkpoint was made by the same program with the
 // same parameters and inputs as `now` (the program version may differ: a
 // rebuild may resume). Also InputError if it is missing or unreadable.
-void check_resume(const std::string& checkpoint_path, const Provenance& now);
+void check_resume(const std::string& checkpoint_path, const io::Provenance& now);
 
 // A fresh run (no --resume) never silently discards an interrupted run's
 // checkpoint: InputError naming --resume and --fresh when one is there,
@@ -70,4 +64,4 @@ void check_resume(const std::string& checkpoint_path, const Provenance& now);
 // refused too.
 void refuse_forgotten_checkpoint(const std::string& checkpoint_path, bool resume, bool fresh);
 
-}  // namespace triax::io
+}  // namespace triax::stage

@@ -1,4 +1,4 @@
-#include "io/checkpoint_file.hpp"
+#include "stage/checkpoint_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,17 +14,21 @@
 #include "core/input_error.hpp"
 #include "dem/system.hpp"
 #include "io/hdf5.hpp"
-#include "test_support.hpp"
+#include "io/state_file.hpp"
+#include "io/test_support.hpp"
 
-namespace triax::io {
+namespace triax::stage {
 namespace {
 
-using testing::error_of;
+// The files these runs write and read back are io's.
+using namespace triax::io;
+
+using io::testing::error_of;
 
 namespace fs = std::filesystem;
 using dem::Vec3;
 using protocols::ProtocolCheckpoint;
-using protocols::Table;
+using core::Table;
 
 class CheckpointFileTest : public testing::FreshDirTest {};
 
@@ -206,7 +210,7 @@ TEST_F(CheckpointFileTest, WhatIsNotACheckpointIsNamed) {
   EXPECT_EQ(error_of([&] { read_checkpoint(file("text.h5")); }), file("text.h5") + ": not an HDF5 file");
   {  // a specimen state: an artifact, but no protocol
     ArtifactWriter writer(file("state.h5"), kProvenance);
-    writer.write_state("/", stepped_state(6, 1), "pack", 1e4);
+    io::write_state(writer, "/", stepped_state(6, 1), "pack", 1e4);
     writer.commit();
   }
   EXPECT_EQ(error_of([&] { read_checkpoint(file("state.h5")); }),
@@ -272,4 +276,4 @@ TEST_F(CheckpointFileTest, RaggedTableIsNamed) {
 }
 
 }  // namespace
-}  // namespace triax::io
+}  // namespace triax::stage

@@ -1,4 +1,4 @@
-#include "io/stage_run.hpp"
+#include "stage/stage_run.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -12,26 +12,19 @@
 #include <memory>
 #include <vector>
 
-#include "core/input_error.hpp"
-#include "io/checkpoint_file.hpp"
 #include "core/hash.hpp"
+#include "core/input_error.hpp"
 #include "io/data_hash.hpp"
 #include "io/text_file.hpp"
 
 #ifndef TRIAX_VERSION
-#error "TRIAX_VERSION (git describe) must be defined by the build: lib/io/CMakeLists.txt"
+#error "TRIAX_VERSION (git describe) must be defined by the build: lib/stage/CMakeLists.txt"
 #endif
 
-namespace triax::io {
+namespace triax::stage {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string without_h5(const std::string& out_path) {
-  const std::string suffix = ".h5";
-  const bool has = out_path.size() > suffix.size() && out_path.ends_with(suffix);
-  return has ? out_path.substr(0, out_path.size() - suffix.size()) : out_path;
-}
 
 std::string host_name() {
   char name[256] = "";
@@ -40,10 +33,6 @@ std::string host_name() {
 }
 
 }  // namespace
-
-std::string checkpoint_path_for(const std::string& out_path) { return without_h5(out_path) + ".checkpoint.h5"; }
-std::string run_record_path_for(const std::string& out_path) { return without_h5(out_path) + ".run.yaml"; }
-
 
 std::optional<double> available_memory_bytes() {
   std::ifstream in("/proc/meminfo");
@@ -55,10 +44,10 @@ std::optional<double> available_memory_bytes() {
   return std::nullopt;
 }
 
-Provenance make_provenance(const std::string& program, const Config& config,
+io::Provenance make_provenance(const std::string& program, const io::Config& config,
                            const std::vector<std::string>& input_paths) {
-  Provenance provenance{program, TRIAX_VERSION, config.resolved_yaml(), {}};
-  for (const std::string& path : input_paths) provenance.input_hashes.push_back(data_hash(path));
+  io::Provenance provenance{program, TRIAX_VERSION, config.resolved_yaml(), {}};
+  for (const std::string& path : input_paths) provenance.input_hashes.push_back(io::data_hash(path));
   return provenance;
 }
 
@@ -81,11 +70,11 @@ void write_run_record(const std::string& out_path, const RunFacts& facts) {
   yaml << YAML::Key << "density_scale" << YAML::Value << facts.density_scale;
   yaml << YAML::EndMap;
 
-  write_text_atomically(run_record_path_for(out_path), std::string(yaml.c_str()) + "\n");
+  io::write_text_atomically(io::run_record_path_for(out_path), std::string(yaml.c_str()) + "\n");
 }
 
-void check_resume(const std::string& checkpoint_path, const Provenance& now) {
-  const Provenance then = read_provenance(checkpoint_path);
+void check_resume(const std::string& checkpoint_path, const io::Provenance& now) {
+  const io::Provenance then = io::read_provenance(checkpoint_path);
   std::string why;
   if (then.program != now.program)
     why = "it is " + then.program + "'s, not " + now.program + "'s";
@@ -143,4 +132,4 @@ void remove_checkpoint(const std::string& checkpoint_path) {
     throw std::runtime_error(checkpoint_path + ": cannot remove the finished run's checkpoint: " + error.message());
 }
 
-}  // namespace triax::io
+}  // namespace triax::stage

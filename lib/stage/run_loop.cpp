@@ -1,12 +1,12 @@
-#include "io/run_loop.hpp"
+#include "stage/run_loop.hpp"
 
 #include <chrono>
 #include <stdexcept>
 
-#include "io/checkpoint_file.hpp"
-#include "io/stop_signal.hpp"
+#include "stage/checkpoint_file.hpp"
+#include "stage/stop_signal.hpp"
 
-namespace triax::io {
+namespace triax::stage {
 
 RunOutcome run_resumable(protocols::ResumableProtocol& protocol, const RunLoopOptions& options,
                          ProgressLine& progress) {
@@ -39,4 +39,4 @@ RunOutcome run_resumable(protocols::ResumableProtocol& protocol, const RunLoopOp
   return RunOutcome::finished;
 }
 
-}  // namespace triax::io
+}  // namespace triax::stage

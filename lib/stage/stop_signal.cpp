@@ -1,9 +1,9 @@
-#include "io/stop_signal.hpp"
+#include "stage/stop_signal.hpp"
 
 #include <atomic>
 #include <csignal>
 
-namespace triax::io {
+namespace triax::stage {
 namespace {
 
 volatile std::sig_atomic_t stop_flag = 0;
@@ -24,4 +24,4 @@ bool stop_requested() { return stop_flag != 0; }
 void request_stop() { stop_flag = 1; }
 void clear_stop_request() { stop_flag = 0; }
 
-}  // namespace triax::io
+}  // namespace triax::stage

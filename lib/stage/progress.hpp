@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-namespace triax::io {
+namespace triax::stage {
 
 class ProgressLine {
  public:
@@ -33,4 +33,4 @@ class ProgressLine {
 // "1 h 02 min", "3 min 12 s", "45 s".
 std::string format_duration(double seconds);
 
-}  // namespace triax::io
+}  // namespace triax::stage

@@ -1,11 +1,11 @@
-#include "io/progress.hpp"
+#include "stage/progress.hpp"
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 
-namespace triax::io {
+namespace triax::stage {
 
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
@@ -70,4 +70,4 @@ void ProgressLine::print(double fraction, std::uint64_t steps, std::uint64_t par
   std::fflush(stderr);
 }
 
-}  // namespace triax::io
+}  // namespace triax::stage
