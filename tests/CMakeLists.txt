@@ -12,9 +12,11 @@ function(triax_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 
-# The direction of dependencies, read from the sources (no library linked).
-triax_test(structure_test SOURCES structure/include_layering_test.cpp)
-target_compile_definitions(structure_test PRIVATE TRIAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The direction of dependencies, read from the sources and from the link
+# closure CMake writes (no library linked).
+triax_test(structure_test SOURCES structure/include_layering_test.cpp structure/link_layering_test.cpp)
+target_compile_definitions(structure_test PRIVATE TRIAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                  TRIAX_LINK_CLOSURE="${CMAKE_BINARY_DIR}/link_closure.txt")
 
 triax_test(core_test LIBS triax_core SOURCES core/process_test.cpp)
 

@@ -10,4 +10,4 @@ add_library(triax_fit
   starting_values.cpp
 )
 target_include_directories(triax_fit PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(triax_fit PUBLIC triax_core triax_io PRIVATE Ceres::ceres Eigen3::Eigen)
+target_link_libraries(triax_fit PUBLIC triax_core triax_io_files PRIVATE Ceres::ceres Eigen3::Eigen)

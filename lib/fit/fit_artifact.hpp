@@ -32,7 +32,7 @@
 //                    float64 [5,5] (order A, a_f_kpa, b_f_kpa, c_f, eta_f),
 //                    residuals float64 [n] (the /peaks order)
 #include "fit/failure_criteria.hpp"
-#include "io/state_file.hpp"
+#include "io/artifact_file.hpp"
 
 namespace triax::fit {
 

@@ -11,8 +11,8 @@
 
 #include "core/input_error.hpp"
 #include "io/config.hpp"
-#include "io/engine_config.hpp"
-#include "io/state_file.hpp"
+#include "io/artifact_file.hpp"
+#include "io/units.hpp"
 #include "io/text_file.hpp"
 
 namespace triax::fit {

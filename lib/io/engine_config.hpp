@@ -4,14 +4,11 @@
 // place where the one becomes the other.
 #include "dem/material.hpp"
 #include "io/config.hpp"
+#include "io/units.hpp"
 
 namespace triax::io {
 
-// Unit factors for keys named *_kpa, *_mpa, *_mm.
-inline constexpr double pa_per_kpa = 1.0e3;
-inline constexpr double pa_per_mpa = 1.0e6;
-inline constexpr double m_per_mm = 1.0e-3;
-
+// The unit factors (pa_per_kpa, ...) are io/units.hpp's.
 // material.density_kg_m3 (2530, (0, inf)), material.stiffness_mpa (400,
 // (0, inf)), material.wall_stiffness_n_m (1e7, (0, inf)), material.friction
 // (0.5, [0, inf)), material.damping (0.7, [0, 1)).

@@ -31,4 +31,4 @@ add_library(triax_pipeline
   yaml_source.cpp
 )
 target_include_directories(triax_pipeline PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(triax_pipeline PUBLIC triax_core triax_io yaml-cpp)
+target_link_libraries(triax_pipeline PUBLIC triax_core triax_io_files yaml-cpp)

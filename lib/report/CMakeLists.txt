@@ -49,4 +49,4 @@ add_library(triax_report STATIC
 )
 target_include_directories(triax_report PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 # fit for the criteria's formulas (the fitted curves), io for the artifacts.
-target_link_libraries(triax_report PUBLIC triax_core triax_io triax_fit yaml-cpp)
+target_link_libraries(triax_report PUBLIC triax_core triax_io_files triax_fit yaml-cpp)

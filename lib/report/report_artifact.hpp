@@ -34,7 +34,7 @@
 //   /figures    as above
 #include <vector>
 
-#include "io/state_file.hpp"
+#include "io/artifact_file.hpp"
 #include "report/convergence.hpp"
 #include "report/figure.hpp"
 #include "report/published.hpp"

@@ -247,82 +247,78 @@ void refuse_unfound_target(const protocols::TargetVoidRatioPack& search, const s
   throw std::runtime_error(m.str());
 }
 
-}  // namespace
+// A plain pack, or a search over the packing friction (pack.target_void_ratio).
+struct StartedPack {
+  std::unique_ptr<protocols::PackProtocol> plain;
+  std::unique_ptr<protocols::TargetVoidRatioPack> search;
 
-int run_pack_stage(const StageOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  const int threads = use_threads(options.threads);
-  if (!options.inputs.empty())
-    throw InputError("--in is not used by triax-pack: to start from given spheres set specimen.import_csv");
-  check_output_path(options.out, "the packed specimen's HDF5 file", options.inputs);
+  protocols::ResumableProtocol& protocol() {
+    return search ? static_cast<protocols::ResumableProtocol&>(*search) : *plain;
+  }
+  // The pack whose state is the result: the search's last trial.
+  const protocols::PackProtocol& result() const { return search ? search->last_trial() : *plain; }
+};
 
-  io::Config config = load_config(options.config_path, options.sets);
-  const PackInput input = read_pack_input(config);
-  const dem::Material material = io::read_material(config);
-  const dem::Numerics numerics = io::read_numerics(config);
-  config.require_all_used(other_sections({"specimen", "pack"}));
-
-  if (input.spec) refuse_what_cannot_fit(*input.spec);
-
-  std::vector<std::string> input_paths;
-  if (input.import_csv) input_paths.push_back(*input.import_csv);
-  const io::Provenance provenance = make_provenance(kProgram, config, input_paths);
-  const std::string checkpoint_path = io::checkpoint_path_for(options.out);
-  refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
-
-  // A plain pack, or a search over the packing friction whose trials all
-  // start from the same specimen (rebuilt on resume: placement is a pure
-  // function of the spec, an import of the file its hash checks).
+// Fresh or resumed. Every trial of a search starts from the same specimen,
+// rebuilt on resume too: placement is a pure function of the spec, an
+// import of the file its hash checks. None when a signal stopped the
+// placement (nothing is written then: a rerun places the spheres again).
+std::optional<StartedPack> start_pack(const StageOptions& options, const PackInput& input,
+                                      const dem::Material& material, const dem::Numerics& numerics,
+                                      const std::string& checkpoint_path) {
   const auto initial_specimen = [&] {
     return input.import_csv ? imported_specimen(*input.import_csv, input.import_max_overlap, material, numerics)
                             : placed_specimen(*input.spec, material, numerics, options.quiet);
   };
-  std::unique_ptr<protocols::PackProtocol> plain;
-  std::unique_ptr<protocols::TargetVoidRatioPack> search;
-  if (options.resume) check_resume(checkpoint_path, provenance);
-  install_stop_handlers();
+  StartedPack started;
   try {
     if (input.target) {
-      search =
+      started.search =
           options.resume
               ? std::make_unique<protocols::TargetVoidRatioPack>(
                     initial_specimen(), read_checkpoint(checkpoint_path), input.settings, *input.target)
               : std::make_unique<protocols::TargetVoidRatioPack>(initial_specimen(), input.settings, *input.target);
     } else {
-      plain = options.resume
-                  ? std::make_unique<protocols::PackProtocol>(read_checkpoint(checkpoint_path), input.settings)
-                  : std::make_unique<protocols::PackProtocol>(initial_specimen(), input.settings);
+      started.plain = options.resume
+                          ? std::make_unique<protocols::PackProtocol>(read_checkpoint(checkpoint_path), input.settings)
+                          : std::make_unique<protocols::PackProtocol>(initial_specimen(), input.settings);
     }
   } catch (const StoppedWhilePlacing& stop) {
     std::fprintf(stderr,
                  "%s: stopped while placing the spheres (%lld of %lld placed); nothing was written: the placement is "
                  "a function of the specimen keys alone, so a rerun (without --resume) places them again\n",
                  kProgram, static_cast<long long>(stop.placed), static_cast<long long>(stop.total));
-    return 3;
+    return std::nullopt;
   }
-  protocols::ResumableProtocol& protocol = search ? static_cast<protocols::ResumableProtocol&>(*search) : *plain;
+  return started;
+}
 
-  const CheckpointedRun run = run_with_checkpoints(kProgram, protocol, options, checkpoint_path, provenance);
-  if (run.stopped) return 3;
-
-  const protocols::PackProtocol& pack = search ? search->last_trial() : *plain;
+// A pack that found no equilibrium within pack.max_steps is an error, and
+// nothing is written.
+void refuse_unconverged(const protocols::PackProtocol& pack, const std::string& out) {
+  if (pack.converged()) return;
   const protocols::PackSettings& s = pack.settings();
   const protocols::PackSummary r = pack.summary();
-  if (!pack.converged()) {
-    std::ostringstream m;
-    m.precision(3);
-    m << "no equilibrium within pack.max_steps = " << s.max_steps << " steps: unbalanced force ratio "
-      << r.unbalanced_ratio << " (pack.unbalanced_ratio_limit = " << s.unbalanced_ratio_limit
-      << "), worst wall stress " << 100.0 * r.worst_wall_error << " % off the target (pack.stress_tolerance = "
-      << s.stress_tolerance << "); raise pack.max_steps or try another pack.servo_gain. Nothing was written to "
-      << options.out;
-    throw std::runtime_error(m.str());
-  }
-  if (search) refuse_unfound_target(*search, options.out);
+  std::ostringstream m;
+  m.precision(3);
+  m << "no equilibrium within pack.max_steps = " << s.max_steps << " steps: unbalanced force ratio "
+    << r.unbalanced_ratio << " (pack.unbalanced_ratio_limit = " << s.unbalanced_ratio_limit
+    << "), worst wall stress " << 100.0 * r.worst_wall_error << " % off the target (pack.stress_tolerance = "
+    << s.stress_tolerance << "); raise pack.max_steps or try another pack.servo_gain. Nothing was written to "
+    << out;
+  throw std::runtime_error(m.str());
+}
 
+// The packed state at "/", its summary attributes, /convergence, the
+// search's trials, the import order, and OUT.xdmf beside it.
+void write_pack_artifact(const std::string& out, const io::Provenance& provenance, const StartedPack& started,
+                         const PackInput& input) {
+  const protocols::PackProtocol& pack = started.result();
+  const protocols::PackSettings& s = pack.settings();
+  const protocols::PackSummary r = pack.summary();
   const dem::System& system = pack.system();
   const dem::SystemState packed = system.state();
-  io::ArtifactWriter writer(options.out, provenance);
+  io::ArtifactWriter writer(out, provenance);
   io::write_state(writer, "/", packed, "pack", s.pressure);
   writer.set_attribute("/", "void_ratio", r.void_ratio);
   writer.set_attribute("/", "fines_content", r.fines_content);
@@ -347,10 +343,10 @@ int run_pack_stage(const StageOptions& options) {
   const core::Table trace = pack.convergence();
   writer.write_table("/convergence", trace.columns, trace.rows, trace.units);
   writer.set_attribute("/", "seed", input.spec ? static_cast<std::int64_t>(input.spec->seed) : std::int64_t{-1});
-  if (search) {
-    writer.set_attribute("/", "target_void_ratio", search->target().void_ratio);
+  if (started.search) {
+    writer.set_attribute("/", "target_void_ratio", started.search->target().void_ratio);
     std::vector<std::vector<double>> rows;
-    for (const protocols::PackTrial& t : search->trials())
+    for (const protocols::PackTrial& t : started.search->trials())
       rows.push_back({t.friction, t.void_ratio, static_cast<double>(t.steps)});
     writer.write_table("/void_ratio_search", {"friction", "void_ratio", "steps"}, rows, {"1", "1", "1"});
   }
@@ -366,14 +362,14 @@ int run_pack_stage(const StageOptions& options) {
   }
   // The ParaView view once the artifact is complete, before it is moved into
   // place (as triax-micro does): a reader that finds OUT finds OUT.xdmf.
-  io::write_xdmf_beside(options.out, io::state_xdmf_grids("root", "/", packed));
+  io::write_xdmf_beside(out, io::state_xdmf_grids("root", "/", packed));
   writer.commit();
-  remove_checkpoint(checkpoint_path);
+}
 
-  // The wall time from the stage's start: the placement counts too.
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  write_stage_run_record(options, threads, seconds, run.steps, protocol, system);
-
+// The summary on stdout, one "key: value" per line after the first.
+void print_pack_summary(const std::string& out, const protocols::PackProtocol& pack, const PackInput& input) {
+  const protocols::PackSettings& s = pack.settings();
+  const protocols::PackSummary r = pack.summary();
   std::printf("%s: packed %lld coarse + %lld fine particles at %.4g kPa in %llu steps\n", kProgram,
               static_cast<long long>(r.coarse_count), static_cast<long long>(r.fine_count), s.pressure / 1e3,
               static_cast<unsigned long long>(r.steps));
@@ -387,7 +383,46 @@ int run_pack_stage(const StageOptions& options) {
               r.cell_size_over_d_max, r.unbalanced_ratio, r.mean_wall_stress / 1e3);
   std::printf("mean_coordination: %.4f\nprecompression_steps: %llu\nstopped_by: %s\nwritten: %s\n",
               r.mean_coordination, static_cast<unsigned long long>(r.precompression_steps),
-              protocols::stop_rule_name(r.stopped_by), options.out.c_str());
+              protocols::stop_rule_name(r.stopped_by), out.c_str());
+}
+
+}  // namespace
+
+int run_pack_stage(const StageOptions& options) {
+  const auto started_at = std::chrono::steady_clock::now();
+  const int threads = use_threads(options.threads);
+  if (!options.inputs.empty())
+    throw InputError("--in is not used by triax-pack: to start from given spheres set specimen.import_csv");
+  check_output_path(options.out, "the packed specimen's HDF5 file", options.inputs);
+
+  io::Config config = load_config(options.config_path, options.sets);
+  const PackInput input = read_pack_input(config);
+  const dem::Material material = io::read_material(config);
+  const dem::Numerics numerics = io::read_numerics(config);
+  config.require_all_used(other_sections({"specimen", "pack"}));
+  if (input.spec) refuse_what_cannot_fit(*input.spec);
+
+  std::vector<std::string> input_paths;
+  if (input.import_csv) input_paths.push_back(*input.import_csv);
+  const io::Provenance provenance = make_provenance(kProgram, config, input_paths);
+  const std::string checkpoint_path = io::checkpoint_path_for(options.out);
+  refuse_forgotten_checkpoint(checkpoint_path, options.resume, options.fresh);
+  if (options.resume) check_resume(checkpoint_path, provenance);
+  install_stop_handlers();
+  std::optional<StartedPack> started = start_pack(options, input, material, numerics, checkpoint_path);
+  if (!started) return 3;
+
+  const CheckpointedRun run = run_with_checkpoints(kProgram, started->protocol(), options, checkpoint_path, provenance);
+  if (run.stopped) return 3;
+  refuse_unconverged(started->result(), options.out);
+  if (started->search) refuse_unfound_target(*started->search, options.out);
+
+  write_pack_artifact(options.out, provenance, *started, input);
+  remove_checkpoint(checkpoint_path);
+  // The wall time from the stage's start: the placement counts too.
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count();
+  write_stage_run_record(options, threads, seconds, run.steps, started->protocol(), started->result().system());
+  print_pack_summary(options.out, started->result(), input);
   return 0;
 }
 

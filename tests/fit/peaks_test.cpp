@@ -12,7 +12,7 @@
 #include "core/input_error.hpp"
 #include "fit/fines_groups.hpp"
 #include "fit/peaks.hpp"
-#include "io/state_file.hpp"
+#include "io/artifact_file.hpp"
 #include "synthetic_peaks.hpp"
 
 namespace triax::fit {

@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "io/state_file.hpp"
+#include "io/artifact_file.hpp"
 #include "runner_test_support.hpp"
 
 namespace triax::pipeline::testing {

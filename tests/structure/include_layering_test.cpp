@@ -50,6 +50,21 @@ std::string included_folder(const std::string& line) {
   return folder;
 }
 
+// lib/io is two libraries (lib/io/CMakeLists.txt): these headers are
+// triax_io's, which links the engine; the rest are triax_io_files'. The
+// libraries that link only triax_io_files may not include them.
+const std::set<std::string> kIoHeadersWithTheEngine = {"io/content_hash.hpp", "io/engine_config.hpp",
+                                                       "io/sphere_csv.hpp", "io/state_file.hpp",
+                                                       "io/state_xdmf.hpp"};
+const std::set<std::string> kLinksIoFilesOnly = {"fit", "report", "pipeline"};
+
+// The quoted path of an include line whose folder is known ("io/hdf5.hpp").
+std::string included_path(const std::string& line) {
+  const std::size_t open = line.find('"');
+  const std::size_t close = open == std::string::npos ? open : line.find('"', open + 1);
+  return close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
+}
+
 struct Violation {
   std::string where, included, rule;
 };
@@ -74,10 +89,16 @@ std::vector<Violation> violations(const fs::path& root) {
       for (int number = 1; std::getline(in, line); ++number) {
         const std::string target = included_folder(line);
         if (target.empty()) continue;
+        const std::string where = fs::relative(file.path(), root).string() + ":" + std::to_string(number);
+        if (target == "io" && kLinksIoFilesOnly.count(library) != 0 &&
+            kIoHeadersWithTheEngine.count(included_path(line)) != 0) {
+          found.push_back({where, target,
+                           library + " links triax_io_files only; " + included_path(line) + " is triax_io's"});
+          continue;
+        }
         if (target == library || allowed->second.count(target) != 0) continue;
         if (kAllowed.count(target) == 0) continue;  // not one of ours (e.g. "yaml-cpp/...")
-        found.push_back({fs::relative(file.path(), root).string() + ":" + std::to_string(number), target,
-                         library + " may not include " + target});
+        found.push_back({where, target, library + " may not include " + target});
       }
     }
   }
@@ -105,13 +126,16 @@ TEST(IncludeLayering, TheCheckFindsAForbiddenIncludeAndPassesAnAllowedOne) {
   std::ofstream(root / "lib" / "dem" / "step.cpp") << "#include \"core/input_error.hpp\"\n#include <vector>\n"
                                                        "#include \"io/state_file.hpp\"\n";
   std::ofstream(root / "lib" / "pipeline" / "run.cpp") << "#include \"pipeline/store.hpp\"\n#include \"io/text_file.hpp\"\n"
-                                                          "  #include \"fit/peaks.hpp\"\n#include \"yaml-cpp/yaml.h\"\n";
+                                                          "  #include \"fit/peaks.hpp\"\n#include \"yaml-cpp/yaml.h\"\n"
+                                                          "#include \"io/state_file.hpp\"\n";
   const std::vector<Violation> found = violations(root);
   fs::remove_all(root);
-  ASSERT_EQ(found.size(), 2u);
-  std::set<std::string> where = {found[0].where, found[1].where};
-  EXPECT_EQ(where, (std::set<std::string>{"lib/dem/step.cpp:3", "lib/pipeline/run.cpp:3"}));
-  for (const Violation& v : found) EXPECT_NE(v.rule.find("may not include"), std::string::npos) << v.rule;
+  ASSERT_EQ(found.size(), 3u);
+  std::map<std::string, std::string> rule_at;
+  for (const Violation& v : found) rule_at[v.where] = v.rule;
+  EXPECT_EQ(rule_at["lib/dem/step.cpp:3"], "dem may not include io");
+  EXPECT_EQ(rule_at["lib/pipeline/run.cpp:3"], "pipeline may not include fit");
+  EXPECT_EQ(rule_at["lib/pipeline/run.cpp:5"], "pipeline links triax_io_files only; io/state_file.hpp is triax_io's");
 }
 
 }  // namespace
