@@ -66,6 +66,7 @@ triax_test(report_test LIBS triax_report SOURCES
 )
 
 triax_test(protocols_test LIBS triax_protocols SOURCES
+  protocols/checkpoint_refusal_test.cpp
   protocols/settings_error_test.cpp
 )
 

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/input_error.hpp"
 #include "dem/measurements.hpp"
 #include "dem/neighbour_search.hpp"
 
@@ -23,7 +24,7 @@ dem::SystemState with_friction(dem::SystemState state, double friction) {
 
 std::uint64_t checkpoint_steps(const ProtocolCheckpoint& c, const PackSettings& settings) {
   if (c.protocol != kProtocolName)
-    throw std::invalid_argument("pack checkpoint: made by protocol '" + c.protocol + "', not 'pack'");
+    throw InputError("pack checkpoint: made by protocol '" + c.protocol + "', not 'pack'");
   // The settings decide every step; a checkpoint of other settings would
   // silently give another result.
   if (c.scalar("target_stress") != settings.pressure ||
@@ -31,11 +32,11 @@ std::uint64_t checkpoint_steps(const ProtocolCheckpoint& c, const PackSettings& 
       c.scalar("precompression_factor") != settings.precompression_factor ||
       c.scalar("settle_window") != static_cast<double>(settings.settle_window) ||
       c.scalar("settle_void_ratio_change") != settings.settle_void_ratio_change)
-    throw std::invalid_argument(
+    throw InputError(
         "pack checkpoint: made with another pressure, precompression, check interval or settled-void-ratio rule");
   const double steps = c.scalar("steps");
   if (!(steps >= 0) || steps != std::floor(steps) || steps > 9007199254740992.0)
-    throw std::invalid_argument("pack checkpoint: steps is not a non-negative integer");
+    throw InputError("pack checkpoint: steps is not a non-negative integer");
   return static_cast<std::uint64_t>(steps);
 }
 
@@ -47,10 +48,10 @@ const ProtocolCheckpoint& validated(const ProtocolCheckpoint& c, const PackSetti
 // The recorded checks of one stage, from the checkpoint's convergence table.
 std::vector<CompressionProgress> stage_history(const ProtocolCheckpoint& c, int stage) {
   const auto it = c.tables.find(kConvergenceTable);
-  if (it == c.tables.end()) throw std::invalid_argument("pack checkpoint: the convergence table is missing");
+  if (it == c.tables.end()) throw InputError("pack checkpoint: the convergence table is missing");
   std::vector<CompressionProgress> out;
   for (const std::vector<double>& row : it->second.rows) {
-    if (row.size() != 6) throw std::invalid_argument("pack checkpoint: a convergence row has not 6 columns");
+    if (row.size() != 6) throw InputError("pack checkpoint: a convergence row has not 6 columns");
     if (row[1] != stage) continue;
     CompressionProgress p;
     p.steps = static_cast<std::uint64_t>(row[0]);
@@ -158,7 +159,7 @@ PackProtocol::PackProtocol(const ProtocolCheckpoint& checkpoint, const PackSetti
       precompression_history_(stage_ == 1 ? stage_history(checkpoint, 0) : std::vector<CompressionProgress>{}),
       compression_(stage_ == 0 ? precompression_settings(settings) : compression_settings(settings),
                    checkpoint_steps(checkpoint, settings), stage_history(checkpoint, stage_)) {
-  if (stage_ != 0 && stage_ != 1) throw std::invalid_argument("pack checkpoint: stage is neither 0 nor 1");
+  if (stage_ != 0 && stage_ != 1) throw InputError("pack checkpoint: stage is neither 0 nor 1");
 }
 
 void PackProtocol::finish_precompression() {

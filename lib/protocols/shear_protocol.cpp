@@ -6,8 +6,9 @@
 #include <stdexcept>
 
 #include "analysis/subnetworks.hpp"
-#include "protocols/settings_error.hpp"
+#include "core/input_error.hpp"
 #include "dem/measurements.hpp"
+#include "protocols/settings_error.hpp"
 
 namespace triax::protocols {
 namespace {
@@ -189,16 +190,16 @@ ShearProtocol::ShearProtocol(const ProtocolCheckpoint& c, const ShearSettings& s
   derive_schedule();
   if (static_cast<double>(total_steps_) != c.scalar("total_steps") ||
       static_cast<double>(record_steps_) != c.scalar("record_steps"))
-    throw std::invalid_argument("shear checkpoint: made with another schedule (settings or timestep differ)");
+    throw InputError("shear checkpoint: made with another schedule (settings or timestep differ)");
   for (const auto& row : history_.rows) max_inertial_number_ = std::max(max_inertial_number_, row[c_inertial_number]);
 }
 
 void ShearProtocol::check_checkpoint_compatible(const ProtocolCheckpoint& c) const {
   if (c.protocol != kProtocol)
-    throw std::invalid_argument("checkpoint is of protocol '" + c.protocol + "', not '" + kProtocol + "'");
+    throw InputError("checkpoint is of protocol '" + c.protocol + "', not '" + kProtocol + "'");
   const auto it = c.tables.find("history");
   if (it == c.tables.end() || it->second.columns != history_columns())
-    throw std::invalid_argument("shear checkpoint: its history table has other columns");
+    throw InputError("shear checkpoint: its history table has other columns");
 }
 
 void ShearProtocol::derive_schedule() {

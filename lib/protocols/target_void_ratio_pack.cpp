@@ -30,7 +30,7 @@ TargetVoidRatioPack::TargetVoidRatioPack(const dem::SystemState& initial, const 
     : initial_(initial), settings_(settings), target_(target) {
   if (c.scalar("search_target") != target.void_ratio || c.scalar("search_tolerance") != target.tolerance ||
       c.scalar("search_max_friction") != target.max_friction)
-    throw std::invalid_argument("pack checkpoint: made with another pack.target_void_ratio search");
+    throw InputError("pack checkpoint: made with another pack.target_void_ratio search");
   const auto count = static_cast<std::size_t>(c.scalar("search_trials"));
   for (std::size_t k = 0; k < count; ++k)
     trials_.push_back({c.scalar(trial_key(k, "friction")), c.scalar(trial_key(k, "void_ratio")),

@@ -131,12 +131,9 @@ std::unique_ptr<protocols::ConsolidationProtocol> start_consolidation(const Stag
                                                                       const io::Provenance& provenance) {
   if (!options.resume) return std::make_unique<protocols::ConsolidationProtocol>(start, k.settings);
   check_resume(checkpoint_path, provenance);
-  const protocols::ProtocolCheckpoint checkpoint = read_checkpoint(checkpoint_path);
-  try {
+  return resume_from(checkpoint_path, [&](const protocols::ProtocolCheckpoint& checkpoint) {
     return std::make_unique<protocols::ConsolidationProtocol>(checkpoint, k.settings);
-  } catch (const InputError& error) {
-    throw InputError(checkpoint_path + ": " + error.what());
-  }
+  });
 }
 
 // /consolidation, a state per pressure under /states, the root's labels,

@@ -272,16 +272,21 @@ std::optional<StartedPack> start_pack(const StageOptions& options, const PackInp
   };
   StartedPack started;
   try {
-    if (input.target) {
+    using protocols::ProtocolCheckpoint;
+    if (input.target && options.resume) {
+      const dem::SystemState initial = initial_specimen();
+      started.search = resume_from(checkpoint_path, [&](const ProtocolCheckpoint& c) {
+        return std::make_unique<protocols::TargetVoidRatioPack>(initial, c, input.settings, *input.target);
+      });
+    } else if (input.target) {
       started.search =
-          options.resume
-              ? std::make_unique<protocols::TargetVoidRatioPack>(
-                    initial_specimen(), read_checkpoint(checkpoint_path), input.settings, *input.target)
-              : std::make_unique<protocols::TargetVoidRatioPack>(initial_specimen(), input.settings, *input.target);
+          std::make_unique<protocols::TargetVoidRatioPack>(initial_specimen(), input.settings, *input.target);
+    } else if (options.resume) {
+      started.plain = resume_from(checkpoint_path, [&](const ProtocolCheckpoint& c) {
+        return std::make_unique<protocols::PackProtocol>(c, input.settings);
+      });
     } else {
-      started.plain = options.resume
-                          ? std::make_unique<protocols::PackProtocol>(read_checkpoint(checkpoint_path), input.settings)
-                          : std::make_unique<protocols::PackProtocol>(initial_specimen(), input.settings);
+      started.plain = std::make_unique<protocols::PackProtocol>(initial_specimen(), input.settings);
     }
   } catch (const StoppedWhilePlacing& stop) {
     std::fprintf(stderr,

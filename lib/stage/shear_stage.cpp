@@ -191,13 +191,11 @@ std::unique_ptr<protocols::ShearProtocol> start_shear(const StageOptions& option
   const KeyOfField& keys = shear_keys_of_fields();
   if (options.resume) {
     check_resume(checkpoint_path, provenance);
-    try {
-      return with_keys(keys, config.source(), [&] {
-        return std::make_unique<protocols::ShearProtocol>(read_checkpoint(checkpoint_path), k.settings);
+    return with_keys(keys, config.source(), [&] {
+      return resume_from(checkpoint_path, [&](const protocols::ProtocolCheckpoint& checkpoint) {
+        return std::make_unique<protocols::ShearProtocol>(checkpoint, k.settings);
       });
-    } catch (const std::invalid_argument& e) {
-      throw InputError(checkpoint_path + ": " + e.what());
-    }
+    });
   }
   dem::SystemState start = io::read_state(input, k.state.group);
   warn_if_material_differs(input, start.material, k.material);

@@ -204,6 +204,29 @@ TEST_F(CheckpointFileTest, NamesThatWouldNestGroupsAreRefusedBeforeWriting) {
   EXPECT_TRUE(fs::is_empty(dir_)) << "temporary file left";
 }
 
+TEST_F(CheckpointFileTest, AProtocolsRefusalOfACheckpointNamesTheFileAndSettingsErrorsPassUnchanged) {
+  write_checkpoint(file("c.h5"), kProvenance, full_checkpoint());
+  // The protocol refuses the checkpoint: the file's name comes first.
+  EXPECT_EQ(error_of([&] {
+              resume_from(file("c.h5"), [](const ProtocolCheckpoint& c) -> int {
+                throw InputError(c.protocol + " checkpoint: made with another schedule");
+              });
+            }),
+            file("c.h5") + ": " + full_checkpoint().protocol + " checkpoint: made with another schedule");
+  // A settings error is the stage's to name by key: it passes as it was.
+  try {
+    resume_from(file("c.h5"), [](const ProtocolCheckpoint&) -> int {
+      throw protocols::SettingsError("servo_gain", "must be in (0, 1]");
+    });
+    ADD_FAILURE() << "no SettingsError";
+  } catch (const protocols::SettingsError& e) {
+    EXPECT_EQ(e.field(), "servo_gain");
+  }
+  // An accepted checkpoint is handed over as read.
+  EXPECT_EQ(resume_from(file("c.h5"), [](const ProtocolCheckpoint& c) { return c.scalars.size(); }),
+            full_checkpoint().scalars.size());
+}
+
 TEST_F(CheckpointFileTest, WhatIsNotACheckpointIsNamed) {
   EXPECT_EQ(error_of([&] { read_checkpoint(file("absent.h5")); }), file("absent.h5") + ": no such file");
   std::ofstream(file("text.h5")) << "not hdf5\n";
