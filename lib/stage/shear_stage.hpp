@@ -33,7 +33,7 @@
 // particles with radius, fraction and velocity, and "<name> contacts", the
 // stored contacts as line segments with shear_force; normal forces are in
 // triax-micro's XDMF; not hashed) and, while a run is interrupted,
-// OUT.checkpoint.h5 (io/stage_run.hpp).
+// OUT.checkpoint.h5 (io/artifact_paths.hpp).
 //
 // Exit status: 0 done; 2 bad input (unknown key, a value out of range, no
 // state at the confining pressure -- the message lists those there are --,
