@@ -71,17 +71,18 @@ triax_test(protocols_test LIBS triax_protocols SOURCES
 )
 
 triax_test(stage_test LIBS triax_stage SOURCES
-  stages/consolidate_test.cpp
+  stages/consolidate_stage_test.cpp
   stages/micro_stage_test.cpp
   stages/fit_stage_test.cpp
-  stages/pack_test.cpp
-  stages/bench_test.cpp
+  stages/pack_stage_test.cpp
+  stages/bench_stage_test.cpp
   stages/pack_specimen_test.cpp
   stages/output_safety_test.cpp
   stages/settings_keys_test.cpp
   stages/checkpoint_file_test.cpp
+  stages/progress_test.cpp
   stages/run_loop_test.cpp
-  stages/shear_test.cpp
+  stages/shear_stage_test.cpp
   stages/stage_options_test.cpp
 )
 

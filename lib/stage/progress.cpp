@@ -20,6 +20,14 @@ std::string format_duration(double seconds) {
   return buffer;
 }
 
+double time_left_seconds(double elapsed, double first_fraction, double fraction) {
+  if (std::isnan(fraction)) return NAN;
+  if (fraction >= 1) return 0.0;
+  const double done = fraction - first_fraction;
+  if (!(done > 0) || !(elapsed > 0)) return NAN;
+  return elapsed / done * (1 - fraction);
+}
+
 ProgressLine::ProgressLine(std::string program, double log_interval_seconds, bool enabled)
     : program_(std::move(program)),
       interval_(log_interval_seconds),
@@ -31,9 +39,11 @@ ProgressLine::ProgressLine(std::string program, double log_interval_seconds, boo
 void ProgressLine::update(double fraction, std::uint64_t steps, std::uint64_t particles, const std::string& reached) {
   const auto now = std::chrono::steady_clock::now();
   if (!started_) {
-    // Rates count from the first update, so a resumed run's steps/s is honest.
+    // Rates and the time left count from the first update, so a resumed
+    // run's are honest: its fraction starts part-way.
     started_ = true;
     first_steps_ = steps;
+    first_fraction_ = std::isnan(fraction) ? 0.0 : fraction;
     start_ = now;
   }
   const double since = std::chrono::duration<double>(now - last_print_).count();
@@ -51,7 +61,7 @@ void ProgressLine::print(double fraction, std::uint64_t steps, std::uint64_t par
   if (!enabled_) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(steps - first_steps_) / elapsed : 0.0;
-  const double left = fraction > 0 && fraction < 1 ? elapsed / fraction * (1 - fraction) : 0.0;
+  const double left = time_left_seconds(elapsed, first_fraction_, fraction);
   char line[512];
   if (last)
     std::snprintf(line, sizeof line, "%s: %s | %llu steps | %.3g steps/s | %.3g particle-steps/s | %s", program_.c_str(),

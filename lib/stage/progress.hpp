@@ -27,8 +27,15 @@ class ProgressLine {
   bool enabled_;
   std::chrono::steady_clock::time_point start_, last_print_;
   std::uint64_t first_steps_ = 0;
+  double first_fraction_ = 0.0;
   bool started_ = false;
 };
+
+// Seconds left to reach fraction 1, at the pace from first_fraction (where
+// this process started: a resumed run starts part-way) to fraction in
+// `elapsed` seconds. NaN while nothing has been done yet or the fraction is
+// unknown; 0 when done.
+double time_left_seconds(double elapsed, double first_fraction, double fraction);
 
 // "1 h 02 min", "3 min 12 s", "45 s".
 std::string format_duration(double seconds);

@@ -38,7 +38,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path test_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "pack_test" / name;
+  const fs::path dir = fs::path(::testing::TempDir()) / "pack_stage_test" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -113,7 +113,7 @@ const std::string& reference_run() {
     // two of them building the reference side by side must not share it.
     const std::string out = (test_dir("reference_" + std::to_string(getpid())) / "pack.h5").string();
     const Outcome outcome = run_stage(options_for(out, kBinarySets));
-    if (outcome.status != 0) throw std::runtime_error("pack_test: reference run failed: " + outcome.errors);
+    if (outcome.status != 0) throw std::runtime_error("pack_stage_test: reference run failed: " + outcome.errors);
     return out;
   }();
   return path;

@@ -38,7 +38,7 @@ using dem::Vec3;
 
 fs::path fresh_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) / "shear_test" / info->name();
+  const fs::path dir = fs::path(::testing::TempDir()) / "shear_stage_test" / info->name();
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -49,7 +49,7 @@ std::string bytes_of(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-const io::Provenance kTestProvenance{"shear_test", "v0-test", "", {}};
+const io::Provenance kTestProvenance{"shear_stage_test", "v0-test", "", {}};
 
 // A dense specimen of 300 equal spheres (d = 0.216 mm) at 100 kPa, made as
 // the study makes one: frictionless compression (the densest state), then

@@ -43,7 +43,7 @@ constexpr double kUnbalancedLimit = 1e-4;  // the default of consolidate.unbalan
 // makes its own inputs), removed when the process ends.
 const fs::path& process_dir() {
   struct Owned {
-    fs::path path = fs::path(::testing::TempDir()) / ("consolidate_test." + std::to_string(::getpid()));
+    fs::path path = fs::path(::testing::TempDir()) / ("consolidate_stage_test." + std::to_string(::getpid()));
     ~Owned() {
       std::error_code ignored;
       fs::remove_all(path, ignored);
@@ -99,7 +99,7 @@ const PackedInput& packed_input() {
     settings.target_stress = 10e3;
     settings.unbalanced_limit = 1e-3;
     const protocols::CompressionResult result = protocols::compress_isotropically(system, settings);
-    if (!result.converged) throw std::runtime_error("consolidate_test: the test input did not reach 10 kPa");
+    if (!result.converged) throw std::runtime_error("consolidate_stage_test: the test input did not reach 10 kPa");
     io::ArtifactWriter writer(made.path, io::Provenance{"triax-test-pack", "test", "", {}});
     io::write_state(writer, "/", system.state(), "pack", 10e3);
     writer.commit();
@@ -159,7 +159,7 @@ const std::string& reference_run() {
   static const std::string path = [] {
     const std::string out = (test_dir("reference") / "consolidation.h5").string();
     const Outcome outcome = run_stage(options_for(out));
-    if (outcome.status != 0) throw std::runtime_error("consolidate_test: reference run failed: " + outcome.errors);
+    if (outcome.status != 0) throw std::runtime_error("consolidate_stage_test: reference run failed: " + outcome.errors);
     return out;
   }();
   return path;

@@ -52,7 +52,7 @@ BenchOptions small_case() {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "bench_test" / name;
+  const fs::path dir = fs::path(::testing::TempDir()) / "bench_stage_test" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
