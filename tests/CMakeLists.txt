@@ -21,6 +21,7 @@ target_compile_definitions(structure_test PRIVATE TRIAX_SOURCE_DIR="${CMAKE_SOUR
 triax_test(core_test LIBS triax_core SOURCES core/process_test.cpp)
 
 triax_test(dem_test LIBS triax_dem SOURCES
+  dem/contact_batch_test.cpp
   dem/contact_law_test.cpp
   dem/step_forces_test.cpp
   dem/collision_test.cpp

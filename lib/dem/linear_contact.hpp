@@ -45,48 +45,115 @@ inline Vec3 contact_relative_velocity(const Vec3& n, double lever_i, double leve
   return (vj - vi) - (lever_j * wj + lever_i * wi).cross(n);
 }
 
-// Evaluate one touching contact (branch = x_j - x_i, |branch| < r_i + r_j).
-// shear_force is the contact's history: the tangential force on j, updated
-// in place. The contact point sits in the middle of the overlap (PFC).
-// Always inlined: it is the innermost body of the step loop, and a call
-// with eleven arguments costs as much as the law itself.
-[[gnu::always_inline]] inline ContactResult linear_contact(const Vec3& branch, double distance, double ri, double rj,
-                                    double kn, double ks, double friction, double dt,
-                                    const Vec3& vi, const Vec3& vj, const Vec3& wi,
-                                    const Vec3& wj, Vec3& shear_force) {
-  const Vec3 n = branch * (1.0 / distance);
-  const double overlap = ri + rj - distance;
-  ContactResult out;
-  out.lever_i = ri - 0.5 * overlap;
-  out.lever_j = rj - 0.5 * overlap;
+// One touching contact, component by component: what the law reads and
+// what it writes. Plain doubles, so that a batch of contacts side by side
+// is one vector per field (contact_batch.hpp).
+struct ContactInput {
+  double bx, by, bz;  // branch x_j - x_i, m
+  double distance;    // |branch| < ri + rj, m
+  double ri, rj;      // radii, m
+  double kn, ks;      // normal and tangential stiffness, N/m
+  double friction, dt;
+  double vix, viy, viz, vjx, vjy, vjz;  // velocities, m/s
+  double wix, wiy, wiz, wjx, wjy, wjz;  // angular velocities, rad/s
+  double fsx, fsy, fsz;                 // the stored tangential force on j, N
+};
+struct ContactOutput {
+  double fsx, fsy, fsz;  // the new tangential force on j (the history), N
+  double fx, fy, fz;     // normal + tangential force exerted by i on j, N
+  double cx, cy, cz;     // n x f_s; the torque on particle p is -lever_p (n x f_s)
+  double lever_i, lever_j;  // distance from each centre to the contact point, m
+};
+
+// The law itself, written out per component. Every operation is the one
+// the Eigen expressions of the law made (dot products left to right,
+// Eigen's cross product), and the branches are selections, so a vector
+// lane computes exactly what a scalar call does: the batched step and the
+// scalar law give the same bits. The contact point sits in the middle of
+// the overlap (PFC).
+[[gnu::always_inline]] inline ContactOutput linear_contact_law(const ContactInput& c) {
+  const double inv = 1.0 / c.distance;
+  const double nx = c.bx * inv, ny = c.by * inv, nz = c.bz * inv;
+  const double overlap = c.ri + c.rj - c.distance;
+  ContactOutput out;
+  out.lever_i = c.ri - 0.5 * overlap;
+  out.lever_j = c.rj - 0.5 * overlap;
 
   // Carry the stored force into the current tangent plane: the projection
   // is the tilt of the normal to first order, the twist term the pair's
   // mean spin about the normal; the rescale keeps a rigid rotation exactly
-  // magnitude-preserving (objectivity).
-  Vec3 fs = shear_force;
-  const double old_norm2 = fs.squaredNorm();
-  if (old_norm2 > 0.0) {
-    fs -= fs.dot(n) * n;
-    const double twist = 0.5 * dt * (wi + wj).dot(n);
-    fs += twist * n.cross(fs);
-    const double new_norm2 = fs.squaredNorm();
-    if (new_norm2 > 0.0) fs *= std::sqrt(old_norm2 / new_norm2);
+  // magnitude-preserving (objectivity). A contact with no history skips it.
+  double fx = c.fsx, fy = c.fsy, fz = c.fsz;
+  const double old_norm2 = fx * fx + fy * fy + fz * fz;
+  {
+    const double along = fx * nx + fy * ny + fz * nz;
+    double px = fx - along * nx, py = fy - along * ny, pz = fz - along * nz;
+    const double twist = 0.5 * c.dt * ((c.wix + c.wjx) * nx + (c.wiy + c.wjy) * ny + (c.wiz + c.wjz) * nz);
+    const double tx = ny * pz - nz * py, ty = nz * px - nx * pz, tz = nx * py - ny * px;
+    px = px + twist * tx;
+    py = py + twist * ty;
+    pz = pz + twist * tz;
+    const double new_norm2 = px * px + py * py + pz * pz;
+    // Computed whether or not it is used (then it may be NaN), so that the
+    // choice is a selection a vector lane can make too.
+    const double rescale = std::sqrt(old_norm2 / new_norm2);
+    const bool carried = old_norm2 > 0.0, rescaled = new_norm2 > 0.0;
+    const double sx = px * rescale, sy = py * rescale, sz = pz * rescale;
+    fx = carried ? (rescaled ? sx : px) : fx;
+    fy = carried ? (rescaled ? sy : py) : fy;
+    fz = carried ? (rescaled ? sz : pz) : fz;
   }
 
-  const Vec3 vrel = contact_relative_velocity(n, out.lever_i, out.lever_j, vi, vj, wi, wj);
-  const Vec3 vt = vrel - vrel.dot(n) * n;
-  fs -= (ks * dt) * vt;
+  // Relative velocity of the contact point (contact_relative_velocity) and
+  // its tangential part.
+  const double ax = out.lever_j * c.wjx + out.lever_i * c.wix;
+  const double ay = out.lever_j * c.wjy + out.lever_i * c.wiy;
+  const double az = out.lever_j * c.wjz + out.lever_i * c.wiz;
+  const double vx = (c.vjx - c.vix) - (ay * nz - az * ny);
+  const double vy = (c.vjy - c.viy) - (az * nx - ax * nz);
+  const double vz = (c.vjz - c.viz) - (ax * ny - ay * nx);
+  const double vn = vx * nx + vy * ny + vz * nz;
+  const double ksdt = c.ks * c.dt;
+  fx = fx - ksdt * (vx - vn * nx);
+  fy = fy - ksdt * (vy - vn * ny);
+  fz = fz - ksdt * (vz - vn * nz);
 
-  const double fn = normal_force(kn, overlap);
-  const double limit = friction * fn;
-  const double fs_norm2 = fs.squaredNorm();
-  if (fs_norm2 > limit * limit) fs *= limit / std::sqrt(fs_norm2);
+  const double fn = normal_force(c.kn, overlap);
+  const double limit = c.friction * fn;
+  const double fs_norm2 = fx * fx + fy * fy + fz * fz;
+  const bool slides = fs_norm2 > limit * limit;
+  const double cap = limit / std::sqrt(fs_norm2);  // used only when it slides
+  const double capped_x = fx * cap, capped_y = fy * cap, capped_z = fz * cap;
+  fx = slides ? capped_x : fx;
+  fy = slides ? capped_y : fy;
+  fz = slides ? capped_z : fz;
 
-  shear_force = fs;
-  out.force_on_j = fn * n + fs;
-  out.n_cross_fs = n.cross(fs);
+  out.fsx = fx;
+  out.fsy = fy;
+  out.fsz = fz;
+  out.fx = fn * nx + fx;
+  out.fy = fn * ny + fy;
+  out.fz = fn * nz + fz;
+  out.cx = ny * fz - nz * fy;
+  out.cy = nz * fx - nx * fz;
+  out.cz = nx * fy - ny * fx;
   return out;
+}
+
+// The law on one contact in vector form (the tests' reference, and the
+// step's path for the few contacts that do not fill a batch).
+// branch = x_j - x_i, |branch| < r_i + r_j; shear_force is the contact's
+// history: the tangential force on j, updated in place.
+[[gnu::always_inline]] inline ContactResult linear_contact(const Vec3& branch, double distance, double ri, double rj,
+                                                           double kn, double ks, double friction, double dt,
+                                                           const Vec3& vi, const Vec3& vj, const Vec3& wi,
+                                                           const Vec3& wj, Vec3& shear_force) {
+  const ContactOutput o = linear_contact_law({branch.x(), branch.y(), branch.z(), distance, ri, rj, kn, ks, friction,
+                                              dt, vi.x(), vi.y(), vi.z(), vj.x(), vj.y(), vj.z(), wi.x(), wi.y(),
+                                              wi.z(), wj.x(), wj.y(), wj.z(), shear_force.x(), shear_force.y(),
+                                              shear_force.z()});
+  shear_force = Vec3(o.fsx, o.fsy, o.fsz);
+  return {Vec3(o.fx, o.fy, o.fz), Vec3(o.cx, o.cy, o.cz), o.lever_i, o.lever_j};
 }
 
 // The same law at friction 0, where the Coulomb limit zeroes the

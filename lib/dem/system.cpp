@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "dem/contact_batch.hpp"
 #include "dem/linear_contact.hpp"
 
 namespace triax::dem {
@@ -232,6 +233,20 @@ void System::evaluate_pair_forces(std::int64_t first, std::int64_t last) {
   const double dt = dt_;
   const Pair* pairs = contacts_.pairs().data();
   ContactList& c = contacts_;
+  // The frictional law runs on batches of touching pairs (contact_batch.hpp):
+  // the same bits as one pair at a time, several pairs per instruction.
+  ContactBatch batch;
+  const auto empty_batch = [&] {
+    evaluate_contact_batch(batch, mu, dt);
+    for (int l = 0; l < batch.count; ++l) {
+      const std::int64_t k = batch.pair[l];
+      c.shear_force[k] = Vec3(batch.fsx[l], batch.fsy[l], batch.fsz[l]);
+      c.force_on_j[k] = Vec3(batch.fx[l], batch.fy[l], batch.fz[l]);
+      c.torque_terms[k] = ContactList::TorqueTerms{Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]),
+                                                   Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l])};
+    }
+    batch.count = 0;
+  };
   for (std::int64_t k = first; k < last; ++k) {
     const std::int32_t i = pairs[k].i, j = pairs[k].j;
     const Vec3 branch = x[j] - x[i];
@@ -249,20 +264,19 @@ void System::evaluate_pair_forces(std::int64_t first, std::int64_t last) {
       continue;
     }
     c.touching[k] = 1;
-    const double kn = c.normal_stiffness[k];
     if constexpr (Frictionless) {
       c.shear_force[k].setZero();
       // The torque terms are left as they are: the frictionless gather
       // does not read them, and a frictional step rewrites every touching
       // pair's before its gather.
-      c.force_on_j[k] = frictionless_contact_force_on_j(branch, std::sqrt(dist2), r[i], r[j], kn);
+      c.force_on_j[k] = frictionless_contact_force_on_j(branch, std::sqrt(dist2), r[i], r[j], c.normal_stiffness[k]);
     } else {
-      const ContactResult res = linear_contact(branch, std::sqrt(dist2), r[i], r[j], kn, tangential_stiffness(kn),
-                                               mu, dt, v[i], v[j], w[i], w[j], c.shear_force[k]);
-      c.force_on_j[k] = res.force_on_j;
-      c.torque_terms[k] = ContactList::TorqueTerms{res.lever_i * res.n_cross_fs, res.lever_j * res.n_cross_fs};
+      batch.add(k, branch, dist2, r[i], r[j], c.normal_stiffness[k], v[i], v[j], w[i], w[j], c.shear_force[k]);
+      if (batch.full()) empty_batch();
     }
   }
+  if constexpr (!Frictionless)
+    if (batch.count > 0) empty_batch();
 }
 
 template <bool Frictionless>
@@ -339,13 +353,18 @@ double System::integrate(std::int64_t first, std::int64_t last) {
   double max_speed2 = 0.0;
   for (std::int64_t p = first; p < last; ++p) {
     const double im = inv_mass_[p] * dt, ii = inv_inertia_[p] * dt;
-    for (int d = 0; d < 3; ++d) {
-      v[p][d] += damped(force_[p][d], v[p][d], alpha) * im;
-      // Without friction the torque is zero and leaves the spin as it is.
-      if constexpr (!Frictionless) w[p][d] += damped(torque_[p][d], w[p][d], alpha) * ii;
-    }
-    x[p] += v[p] * dt;
-    max_speed2 = std::max(max_speed2, v[p].squaredNorm());
+    // Component by component in plain doubles: an Eigen vector built here
+    // went through the stack, stored as scalars and loaded whole, and the
+    // load waited on the stores (perf: a third of this loop).
+    const double vx = v[p][0] + damped(force_[p][0], v[p][0], alpha) * im;
+    const double vy = v[p][1] + damped(force_[p][1], v[p][1], alpha) * im;
+    const double vz = v[p][2] + damped(force_[p][2], v[p][2], alpha) * im;
+    // Without friction the torque is zero and leaves the spin as it is.
+    if constexpr (!Frictionless)
+      for (int d = 0; d < 3; ++d) w[p][d] += damped(torque_[p][d], w[p][d], alpha) * ii;
+    v[p][0] = vx, v[p][1] = vy, v[p][2] = vz;
+    x[p][0] += vx * dt, x[p][1] += vy * dt, x[p][2] += vz * dt;
+    max_speed2 = std::max(max_speed2, vx * vx + vy * vy + vz * vz);
   }
   return max_speed2;
 }

@@ -202,6 +202,100 @@ std::vector<io::XdmfGrid> xdmf_grids(const std::string& name, const std::string&
             {"kind", "contacts/kind", N::uint8, 1}}}};
 }
 
+// micro.* keys.
+analysis::RattlerRule read_rattler_rule(io::Config& config) {
+  analysis::RattlerRule rule;
+  rule.min_contacts = static_cast<int>(config.get_int("micro.rattler_min_contacts", 4, io::Range{0, 64, true, true}));
+  rule.iterative = config.get_bool("micro.rattler_iterative", false);
+  return rule;
+}
+
+// What the states' analyses add up to beside their groups: the /summary
+// rows, the CSV tables and the ParaView grids.
+struct MicroTables {
+  std::vector<std::string> columns = summary_columns();
+  std::vector<std::vector<double>> rows;
+  std::vector<std::string> groups;
+  io::CsvTable summary_csv, coordination_csv;
+  std::vector<io::XdmfGrid> grids;
+
+  MicroTables() {
+    summary_csv.columns = {"group"};
+    summary_csv.columns.insert(summary_csv.columns.end(), columns.begin(), columns.end());
+    coordination_csv.columns = {"group", "coordination", "coarse", "fine", "all", "share_coarse", "share_fine",
+                                "share_all"};
+  }
+
+  void add(const std::string& name, const std::string& group, const std::vector<double>& row,
+           const analysis::StateAnalysis& a, std::uint64_t particles, std::uint64_t contacts) {
+    rows.push_back(row);
+    groups.push_back(group);
+    std::vector<std::string> cells = {group};
+    for (const double v : row) cells.push_back(io::csv_number(v));
+    summary_csv.add_row(cells);
+    const auto share = [](std::int64_t count, std::int64_t of) {
+      return io::csv_number(of > 0 ? static_cast<double>(count) / static_cast<double>(of) : 0.0);
+    };
+    const std::int64_t all = a.census.coarse + a.census.fine;
+    for (std::size_t z = 0; z < a.histogram.size(); ++z) {
+      const std::int64_t c = a.histogram.coarse[z], f = a.histogram.fine[z];
+      coordination_csv.add_row({group, std::to_string(z), std::to_string(c), std::to_string(f), std::to_string(c + f),
+                                share(c, a.census.coarse), share(f, a.census.fine), share(c + f, all)});
+    }
+    for (io::XdmfGrid& g : xdmf_grids(name, group, particles, contacts)) grids.push_back(std::move(g));
+  }
+
+  double at(std::size_t r, const char* column) const {
+    return rows[r][static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column) - columns.begin())];
+  }
+};
+
+// Analyse one state, write its group and add it to the tables; returns
+// what the progress line says of it.
+std::string analyse_into(io::ArtifactWriter& writer, MicroTables& tables, const std::string& input, std::size_t k,
+                         const SourceState& s, const analysis::RattlerRule& rule) {
+  const dem::System system(io::read_state(input, s.group));
+  const analysis::StateAnalysis a = analysis::analyse_state(system, rule);
+  const std::string name = std::to_string(k) + "/" + s.name;
+  const std::string group = "/states/" + name;
+  const std::vector<double> row = summary_row(s, a);
+  write_analysis(writer, group, s, system, a, tables.columns, row);
+  const analysis::ContactForces forces = analysis::contact_forces(system);
+  write_contact_forces(writer, group, forces);
+  tables.add(name, group, row, a, system.particles().size(), forces.size());
+  char text[512];
+  std::snprintf(text, sizeof text, "%s %s: %zu particles, e = %.4f, e* = %.4f, CN = %.3f, eta = %.4f", input.c_str(),
+                s.group.c_str(), system.particles().size(), a.skeleton.void_ratio, a.skeleton.skeleton_void_ratio,
+                a.skeleton.mean_coordination, a.contacts.stress_ratio);
+  return text;
+}
+
+// The file-level datasets and attributes, the CSV tables and the XDMF
+// beside OUT, then OUT itself.
+void finish_micro_artifact(io::ArtifactWriter& writer, const MicroTables& tables, const analysis::RattlerRule& rule,
+                           const std::string& out) {
+  writer.write_table("/summary", tables.columns, tables.rows, summary_units(tables.columns));
+  writer.set_attribute("/summary", "groups", tables.groups);
+  writer.set_attribute("/", "stage", "micro");
+  writer.set_attribute("/", "rattler_min_contacts", rule.min_contacts);
+  writer.set_attribute("/", "rattler_iterative", static_cast<std::int64_t>(rule.iterative ? 1 : 0));
+  // The tables first: a reader that finds OUT finds everything beside it.
+  io::write_text_atomically(io::sibling_path(out, ".summary.csv"), tables.summary_csv.text());
+  io::write_text_atomically(io::sibling_path(out, ".coordination.csv"), tables.coordination_csv.text());
+  io::write_xdmf_beside(out, tables.grids);
+  writer.commit();
+}
+
+void print_micro_summary(const MicroTables& tables, const std::string& out, std::size_t inputs) {
+  std::printf("%s: wrote %s: %zu states of %zu inputs\n", kProgram, out.c_str(), tables.rows.size(), inputs);
+  std::printf("%-28s %10s %8s %8s %8s %9s %8s\n", "state", "sigma_kPa", "e", "e*", "CN", "rattl_f", "eta");
+  for (std::size_t r = 0; r < tables.rows.size(); ++r)
+    std::printf("%-28s %10.4g %8.4f %8.4f %8.3f %9.3f %8.4f\n", tables.groups[r].c_str(),
+                tables.at(r, "confining_pressure") / 1e3, tables.at(r, "void_ratio"),
+                tables.at(r, "skeleton_void_ratio"), tables.at(r, "mean_coordination"),
+                tables.at(r, "rattler_fraction_fines"), tables.at(r, "stress_ratio_contacts"));
+}
+
 }  // namespace
 
 int run_micro_stage(const StageOptions& options) {
@@ -209,9 +303,7 @@ int run_micro_stage(const StageOptions& options) {
   io::Config config = load_config(options.config_path, options.sets);
   if (options.inputs.empty()) throw InputError("--in: triax-micro needs at least one state, consolidation or shear artifact");
   check_output_path(options.out, "the micro-analysis artifact", options.inputs);
-  analysis::RattlerRule rule;
-  rule.min_contacts = static_cast<int>(config.get_int("micro.rattler_min_contacts", 4, io::Range{0, 64, true, true}));
-  rule.iterative = config.get_bool("micro.rattler_iterative", false);
+  const analysis::RattlerRule rule = read_rattler_rule(config);
   config.require_all_used(other_sections({"micro"}, /*reads_engine=*/false));
 
   std::vector<std::vector<SourceState>> sources;
@@ -221,77 +313,18 @@ int run_micro_stage(const StageOptions& options) {
     total += sources.back().size();
   }
 
-  const io::Provenance provenance = make_provenance(kProgram, config, options.inputs);
-  io::ArtifactWriter writer(options.out, provenance);
-  const std::vector<std::string> columns = summary_columns();
-  std::vector<std::vector<double>> rows;
-  std::vector<std::string> groups;
-  io::CsvTable summary_csv, coordination_csv;
-  summary_csv.columns = {"group"};
-  summary_csv.columns.insert(summary_csv.columns.end(), columns.begin(), columns.end());
-  coordination_csv.columns = {"group", "coordination", "coarse", "fine", "all", "share_coarse", "share_fine", "share_all"};
-  std::vector<io::XdmfGrid> grids;
-
+  io::ArtifactWriter writer(options.out, make_provenance(kProgram, config, options.inputs));
+  MicroTables tables;
   const auto started = std::chrono::steady_clock::now();
-  std::size_t done = 0;
   for (std::size_t k = 0; k < sources.size(); ++k)
     for (const SourceState& s : sources[k]) {
-      const dem::System system(io::read_state(options.inputs[k], s.group));
-      const analysis::StateAnalysis a = analysis::analyse_state(system, rule);
-      const std::string name = std::to_string(k) + "/" + s.name;
-      const std::string group = "/states/" + name;
-      const std::vector<double> row = summary_row(s, a);
-      write_analysis(writer, group, s, system, a, columns, row);
-      const analysis::ContactForces forces = analysis::contact_forces(system);
-      write_contact_forces(writer, group, forces);
-      rows.push_back(row);
-      groups.push_back(group);
-
-      std::vector<std::string> cells = {group};
-      for (const double v : row) cells.push_back(io::csv_number(v));
-      summary_csv.add_row(cells);
-      const auto share = [](std::int64_t count, std::int64_t of) {
-        return io::csv_number(of > 0 ? static_cast<double>(count) / static_cast<double>(of) : 0.0);
-      };
-      const std::int64_t all = a.census.coarse + a.census.fine;
-      for (std::size_t z = 0; z < a.histogram.size(); ++z) {
-        const std::int64_t c = a.histogram.coarse[z], f = a.histogram.fine[z];
-        coordination_csv.add_row({group, std::to_string(z), std::to_string(c), std::to_string(f),
-                                  std::to_string(c + f), share(c, a.census.coarse), share(f, a.census.fine),
-                                  share(c + f, all)});
-      }
-      for (io::XdmfGrid& g : xdmf_grids(name, group, system.particles().size(), forces.size()))
-        grids.push_back(std::move(g));
-
-      ++done;
-      if (!options.quiet) {
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        std::fprintf(stderr, "%s: [%zu/%zu] %s %s: %zu particles, e = %.4f, e* = %.4f, CN = %.3f, eta = %.4f (%.1f s)\n",
-                     kProgram, done, total, options.inputs[k].c_str(), s.group.c_str(), system.particles().size(),
-                     a.skeleton.void_ratio, a.skeleton.skeleton_void_ratio, a.skeleton.mean_coordination,
-                     a.contacts.stress_ratio, seconds);
-      }
+      const std::string line = analyse_into(writer, tables, options.inputs[k], k, s, rule);
+      if (options.quiet) continue;
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::fprintf(stderr, "%s: [%zu/%zu] %s (%.1f s)\n", kProgram, tables.rows.size(), total, line.c_str(), seconds);
     }
-
-  writer.write_table("/summary", columns, rows, summary_units(columns));
-  writer.set_attribute("/summary", "groups", groups);
-  writer.set_attribute("/", "stage", "micro");
-  writer.set_attribute("/", "rattler_min_contacts", rule.min_contacts);
-  writer.set_attribute("/", "rattler_iterative", static_cast<std::int64_t>(rule.iterative ? 1 : 0));
-  // The tables first: a reader that finds OUT finds everything beside it.
-  io::write_text_atomically(io::sibling_path(options.out, ".summary.csv"), summary_csv.text());
-  io::write_text_atomically(io::sibling_path(options.out, ".coordination.csv"), coordination_csv.text());
-  io::write_xdmf_beside(options.out, grids);
-  writer.commit();
-
-  std::printf("%s: wrote %s: %zu states of %zu inputs\n", kProgram, options.out.c_str(), done, options.inputs.size());
-  std::printf("%-28s %10s %8s %8s %8s %9s %8s\n", "state", "sigma_kPa", "e", "e*", "CN", "rattl_f", "eta");
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const auto at = [&](const char* c) { return rows[r][static_cast<std::size_t>(std::find(columns.begin(), columns.end(), c) - columns.begin())]; };
-    std::printf("%-28s %10.4g %8.4f %8.4f %8.3f %9.3f %8.4f\n", groups[r].c_str(), at("confining_pressure") / 1e3,
-                at("void_ratio"), at("skeleton_void_ratio"), at("mean_coordination"), at("rattler_fraction_fines"),
-                at("stress_ratio_contacts"));
-  }
+  finish_micro_artifact(writer, tables, rule, options.out);
+  print_micro_summary(tables, options.out, options.inputs.size());
   return 0;
 }
 
