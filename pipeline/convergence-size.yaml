@@ -47,10 +47,21 @@ stages:
     set:
       shear.confining_pressure_kpa: 100
       shear.inertial_number: "${i}"
+  shear_slower:
+    # The rate at the largest f_c = 0 cell: from I = 1e-3 to 1e-4 its peak
+    # fell by 0.09, more than 8 d_max's 0.04, so 1e-4 is not shown to be
+    # converged there.
+    program: triax-shear
+    sections: [shear, material, numerics]
+    foreach: {f: [0.0], cell: [15], seed: "${seeds}", i: [3.0e-5]}
+    inputs: [consolidate]
+    set:
+      shear.confining_pressure_kpa: 100
+      shear.inertial_number: "${i}"
   report:
     program: triax-report
     sections: [report]
-    inputs: [shear, shear_slow]
+    inputs: [shear, shear_slow, shear_slower]
     set:
       report.layout: convergence
 check:

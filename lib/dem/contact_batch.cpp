@@ -16,10 +16,10 @@ namespace triax::dem {
   const int n = b.count;
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
-    const ContactOutput o = linear_contact_law({b.bx[l], b.by[l], b.bz[l], std::sqrt(b.distance2[l]), b.ri[l], b.rj[l], b.kn[l],
-                                                tangential_stiffness(b.kn[l]), friction, dt, b.vix[l], b.viy[l],
-                                                b.viz[l], b.vjx[l], b.vjy[l], b.vjz[l], b.wix[l], b.wiy[l], b.wiz[l],
-                                                b.wjx[l], b.wjy[l], b.wjz[l], b.fsx[l], b.fsy[l], b.fsz[l]});
+    const ContactOutput o = linear_contact_law(
+        {b.bx[l], b.by[l], b.bz[l], std::sqrt(b.distance2[l]), b.ri[l], b.rj[l], b.kn[l], tangential_stiffness(b.kn[l]),
+         friction, dt, b.vix[l], b.viy[l], b.viz[l], b.vjx[l], b.vjy[l], b.vjz[l], b.wix[l], b.wiy[l], b.wiz[l],
+         b.wjx[l], b.wjy[l], b.wjz[l], b.fsx[l], b.fsy[l], b.fsz[l]});
     b.fsx[l] = o.fsx, b.fsy[l] = o.fsy, b.fsz[l] = o.fsz;
     b.fx[l] = o.fx, b.fy[l] = o.fy, b.fz[l] = o.fz;
     b.tix[l] = o.lever_i * o.cx, b.tiy[l] = o.lever_i * o.cy, b.tiz[l] = o.lever_i * o.cz;

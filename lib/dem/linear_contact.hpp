@@ -140,8 +140,8 @@ struct ContactOutput {
   return out;
 }
 
-// The law on one contact in vector form (the tests' reference, and the
-// step's path for the few contacts that do not fill a batch).
+// The law on one contact in vector form: the tests' reference (the step
+// runs the same law on batches, contact_batch.hpp).
 // branch = x_j - x_i, |branch| < r_i + r_j; shear_force is the contact's
 // history: the tangential force on j, updated in place.
 [[gnu::always_inline]] inline ContactResult linear_contact(const Vec3& branch, double distance, double ri, double rj,

@@ -16,7 +16,9 @@ namespace triax::dem {
 namespace {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(const Vec3& a, const Vec3& b) { return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z()); }
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
+}
 
 // The law as the engine wrote it in Eigen expressions before the component
 // form (kept here as the reference the rewrite must match bit for bit).
@@ -97,7 +99,8 @@ TEST(ContactBatch, EveryLaneGivesTheScalarLawsBits) {
       RandomContact c = in[static_cast<std::size_t>(l)];
       const ContactResult r = linear_contact(c.branch, c.branch.norm(), c.ri, c.rj, c.kn, tangential_stiffness(c.kn),
                                              kFriction, kDt, c.vi, c.vj, c.wi, c.wj, c.shear);
-      ASSERT_TRUE(same_bits(Vec3(batch.fsx[l], batch.fsy[l], batch.fsz[l]), c.shear)) << "round " << round << " lane " << l;
+      ASSERT_TRUE(same_bits(Vec3(batch.fsx[l], batch.fsy[l], batch.fsz[l]), c.shear))
+          << "round " << round << " lane " << l;
       ASSERT_TRUE(same_bits(Vec3(batch.fx[l], batch.fy[l], batch.fz[l]), r.force_on_j)) << "round " << round;
       ASSERT_TRUE(same_bits(Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]), r.lever_i * r.n_cross_fs));
       ASSERT_TRUE(same_bits(Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]), r.lever_j * r.n_cross_fs));
@@ -113,8 +116,10 @@ TEST(ContactBatch, TheComponentFormIsTheEigenFormBitForBit) {
     const RandomContact c = random_contact(rng);
     Vec3 s1 = c.shear, s2 = c.shear;
     const double d = c.branch.norm();
-    const ContactResult a = linear_contact(c.branch, d, c.ri, c.rj, c.kn, c.kn, kFriction, kDt, c.vi, c.vj, c.wi, c.wj, s1);
-    const ContactResult b = eigen_form_law(c.branch, d, c.ri, c.rj, c.kn, c.kn, kFriction, kDt, c.vi, c.vj, c.wi, c.wj, s2);
+    const ContactResult a =
+        linear_contact(c.branch, d, c.ri, c.rj, c.kn, c.kn, kFriction, kDt, c.vi, c.vj, c.wi, c.wj, s1);
+    const ContactResult b =
+        eigen_form_law(c.branch, d, c.ri, c.rj, c.kn, c.kn, kFriction, kDt, c.vi, c.vj, c.wi, c.wj, s2);
     ASSERT_TRUE(same_bits(s1, s2)) << "contact " << k;
     ASSERT_TRUE(same_bits(a.force_on_j, b.force_on_j)) << "contact " << k;
     ASSERT_TRUE(same_bits(a.n_cross_fs, b.n_cross_fs)) << "contact " << k;
