@@ -82,7 +82,7 @@ struct ContactOutput {
   // Carry the stored force into the current tangent plane: the projection
   // is the tilt of the normal to first order, the twist term the pair's
   // mean spin about the normal; the rescale keeps a rigid rotation exactly
-  // magnitude-preserving (objectivity). A contact with no history skips it.
+  // magnitude-preserving (objectivity). A contact with no history keeps it.
   double fx = c.fsx, fy = c.fsy, fz = c.fsz;
   const double old_norm2 = fx * fx + fy * fy + fz * fz;
   {
