@@ -41,10 +41,10 @@ void ContactList::rebuild(std::vector<Pair> new_pairs, std::size_t particle_coun
   for (std::size_t k = 0; k < m; ++k) as_j[fill[pair_[k].j]++] = static_cast<std::int64_t>(k);
 }
 
-void ContactList::set_normal_stiffness(const std::vector<double>& k) {
+void ContactList::set_normal_stiffness(const std::vector<double>& k, StiffnessReading reading) {
   normal_stiffness.resize(pair_.size());
   for (std::size_t c = 0; c < pair_.size(); ++c) {
-    normal_stiffness[c] = series_stiffness(k[pair_[c].i], k[pair_[c].j]);
+    normal_stiffness[c] = ball_ball_stiffness(reading, k[pair_[c].i], k[pair_[c].j]);
   }
 }
 

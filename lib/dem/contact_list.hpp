@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/material.hpp"
 #include "dem/neighbour_search.hpp"
 #include "dem/types.hpp"
 
@@ -41,7 +42,7 @@ class ContactList {
   // results, so a pair that stays apart costs no writes.
   std::vector<std::uint8_t> touching;
 
-  std::vector<double> normal_stiffness;  // kn = k_i k_j / (k_i + k_j), fixed per pair
+  std::vector<double> normal_stiffness;  // kn = ball_ball_stiffness(k_i, k_j), fixed per pair
 
   // Gather index. Pairs are sorted by (i, j), so the pairs in which p is
   // the i side are one contiguous run, first_as_i[p] .. first_as_i[p+1];
@@ -54,7 +55,7 @@ class ContactList {
   std::vector<std::int64_t> as_j;
 
   // Fills normal_stiffness from per-particle stiffnesses (after rebuild).
-  void set_normal_stiffness(const std::vector<double>& particle_stiffness);
+  void set_normal_stiffness(const std::vector<double>& particle_stiffness, StiffnessReading reading);
 
  private:
   std::vector<Pair> pair_;

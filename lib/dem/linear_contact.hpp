@@ -8,6 +8,7 @@
 // geometry is walls.hpp's).
 #include <cmath>
 
+#include "dem/material.hpp"
 #include "dem/types.hpp"
 
 namespace triax::dem {
@@ -16,11 +17,20 @@ namespace triax::dem {
 inline double series_stiffness(double a, double b) { return a * b / (a + b); }
 
 // The law's springs, in one place for the step, the measurements and the
-// analysis. A ball's stiffness is k_i = k0 r_i (System::stiffness); a
-// ball-ball contact's normal stiffness is the series of its two balls'
-// (ContactList::normal_stiffness), a ball-wall contact's the series of the
-// ball's and the wall's (System::wall_contact_stiffness). The tangential
+// analysis. A ball's stiffness is k_i = k0 r_i (System::stiffness). How a
+// contact's normal stiffness follows from its balls' is the material's
+// stiffness reading (material.hpp): a ball-ball contact's is
+// ball_ball_stiffness (ContactList::normal_stiffness), a ball-wall one's
+// ball_wall_stiffness (System::wall_contact_stiffness). The tangential
 // stiffness equals the normal one: the study's stiffness ratio of 1.
+inline double ball_ball_stiffness(StiffnessReading reading, double ki, double kj) {
+  const double series = series_stiffness(ki, kj);
+  // 2 k0 ri rj / (ri + rj) = k0 times the harmonic mean radius.
+  return reading == StiffnessReading::contact_property ? 2.0 * series : series;
+}
+inline double ball_wall_stiffness(StiffnessReading reading, double ki, double wall_stiffness) {
+  return reading == StiffnessReading::contact_property ? wall_stiffness : series_stiffness(ki, wall_stiffness);
+}
 inline double tangential_stiffness(double kn) { return kn; }
 // Normal force of a contact overlapping by `overlap` (> 0), N.
 inline double normal_force(double kn, double overlap) { return kn * overlap; }

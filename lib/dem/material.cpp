@@ -18,6 +18,16 @@ void require(bool ok, const char* quantity, double value, const char* range) {
 
 }  // namespace
 
+const char* stiffness_reading_name(StiffnessReading reading) {
+  return reading == StiffnessReading::contact_property ? "contact_property" : "ball_property";
+}
+
+std::optional<StiffnessReading> stiffness_reading_named(const std::string& name) {
+  for (const auto reading : {StiffnessReading::ball_property, StiffnessReading::contact_property})
+    if (name == stiffness_reading_name(reading)) return reading;
+  return std::nullopt;
+}
+
 void validate(const Material& m) {
   require(std::isfinite(m.density) && m.density > 0, "material density (kg/m^3)", m.density, "(0, inf)");
   require(std::isfinite(m.stiffness_per_radius) && m.stiffness_per_radius > 0,

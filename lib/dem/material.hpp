@@ -3,7 +3,23 @@
 // Config keys (INTERFACES.md) map onto these one to one; the defaults are
 // the study's values.
 
+#include <optional>
+#include <string>
+
 namespace triax::dem {
+
+// Two readings of Table 2's "particle normal stiffness 400 MPa x r"
+// (PHYSICS.md); linear_contact.hpp turns either into contact stiffnesses.
+enum class StiffnessReading {
+  // Each ball carries k_i = k0 r_i (the PFC 4 ball-property style); a
+  // contact's springs are in series: ball-ball k_i k_j / (k_i + k_j),
+  // ball-wall k_i k_w / (k_i + k_w). The default.
+  ball_property,
+  // The contact carries k0 r of its own: ball-ball k0 r_ij with the
+  // harmonic mean r_ij = 2 r_i r_j / (r_i + r_j) (twice the series value,
+  // so k0 r for equal balls), ball-wall k_w itself.
+  contact_property,
+};
 
 struct Material {
   double density = 2530.0;                 // kg/m^3 (material.density_kg_m3)
@@ -11,6 +27,7 @@ struct Material {
   double wall_stiffness = 1.0e7;           // N/m (material.wall_stiffness_n_m)
   double friction = 0.5;                   // particle-particle Coulomb coefficient
   double damping = 0.7;                    // local damping alpha, per degree of freedom
+  StiffnessReading stiffness_reading = StiffnessReading::ball_property;  // material.stiffness_reading
 };
 
 struct Numerics {
@@ -21,6 +38,11 @@ struct Numerics {
   // Verlet skin of the neighbour list, as a fraction of the smallest radius.
   double neighbour_skin = 0.2;
 };
+
+// The reading's name in configs and states: "ball_property" or
+// "contact_property"; stiffness_reading_named returns nullopt for others.
+const char* stiffness_reading_name(StiffnessReading reading);
+std::optional<StiffnessReading> stiffness_reading_named(const std::string& name);
 
 // Throw InputError naming the quantity and its allowed range.
 void validate(const Material& material);

@@ -145,15 +145,16 @@ void System::derive_particle_properties() {
   // with the largest particle or with a wall (PHYSICS.md).
   const double k0 = material_.stiffness_per_radius;
   const double m_min = numerics_.density_scale * material_.density * 4.0 / 3.0 * std::numbers::pi * r_min * r_min * r_min;
-  const double k_max = std::max(series_stiffness(k0 * r_min, k0 * r_max),
-                                series_stiffness(k0 * r_min, material_.wall_stiffness));
+  const StiffnessReading reading = material_.stiffness_reading;
+  const double k_max = std::max(ball_ball_stiffness(reading, k0 * r_min, k0 * r_max),
+                                ball_wall_stiffness(reading, k0 * r_min, material_.wall_stiffness));
   dt_critical_ = std::sqrt(m_min / k_max);
   dt_ = numerics_.timestep_safety * dt_critical_;
   skin_ = numerics_.neighbour_skin * r_min;
 }
 
 double System::wall_contact_stiffness(std::size_t p) const {
-  return series_stiffness(stiffness_[p], material_.wall_stiffness);
+  return ball_wall_stiffness(material_.stiffness_reading, stiffness_[p], material_.wall_stiffness);
 }
 
 void System::set_friction(double friction) {
@@ -181,7 +182,7 @@ void System::rebuild_neighbours() {
     hi[a] = walls_.position[2 * a + 1];
   }
   contacts_.rebuild(find_pairs(particles_.position, particles_.radius, lo, hi, skin_), particles_.size());
-  contacts_.set_normal_stiffness(stiffness_);
+  contacts_.set_normal_stiffness(stiffness_, material_.stiffness_reading);
   for (int w = 0; w < kWallCount; ++w) {
     auto& list = wall_candidates_[w];
     list.clear();

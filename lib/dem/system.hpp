@@ -84,7 +84,7 @@ class System {
   double mass(std::size_t p) const { return 1.0 / inv_mass_[p]; }      // scaled by density_scale
   double inertia(std::size_t p) const { return 1.0 / inv_inertia_[p]; }
   double stiffness(std::size_t p) const { return stiffness_[p]; }       // k_i = k0 r_i
-  // Series ball-wall stiffness of particle p.
+  // Normal stiffness of particle p against a wall (ball_wall_stiffness).
   double wall_contact_stiffness(std::size_t p) const;
 
  private:

@@ -375,6 +375,24 @@ std::string Config::get_string(const std::string& key, const std::string& defaul
   return value;
 }
 
+std::string Config::get_choice(const std::string& key, const std::vector<std::string>& allowed,
+                               bool omit_default) {
+  if (allowed.empty()) throw std::logic_error("config key '" + key + "' has no choices");
+  const Given* given = lookup(key, "a string");
+  std::string value = allowed.front();
+  if (given) {
+    if (!given->value.IsScalar()) refuse_value(given->origin, key, yaml_text(given->value), "is not a string");
+    value = given->value.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+      std::string choices;
+      for (std::size_t k = 0; k < allowed.size(); ++k) choices += (k ? ", " : "") + allowed[k];
+      refuse_value(given->origin, key, yaml_text(given->value), "is not one of " + choices);
+    }
+  }
+  if (!(omit_default && value == allowed.front())) record(key, render_string(value));
+  return value;
+}
+
 std::optional<std::string> Config::get_optional_string(const std::string& key) {
   const Given* given = lookup(key, "a string");
   std::optional<std::string> value;

@@ -51,6 +51,12 @@ class Config {
   // true/false (and YAML's yes/no/on/off).
   bool get_bool(const std::string& key, bool default_value);
   std::string get_string(const std::string& key, const std::string& default_value);
+  // One of `allowed`; the first is the default. Anything else is refused,
+  // naming the choices. With omit_default the default is not recorded in
+  // resolved_yaml(): for a key added after artifacts existed, so that a
+  // run at its default keeps the name and bytes it had before the key.
+  std::string get_choice(const std::string& key, const std::vector<std::string>& allowed,
+                         bool omit_default = false);
   // Absent or null (`key: ~`, `--set key=`) gives nullopt.
   std::optional<std::string> get_optional_string(const std::string& key);
   // A YAML sequence of numbers, each within element_range; may be empty.

@@ -22,6 +22,15 @@ dem::Material read_material(Config& config) {
   m.wall_stiffness = config.get_double("material.wall_stiffness_n_m", defaults.wall_stiffness, positive);
   m.friction = config.get_double("material.friction", defaults.friction, non_negative);
   m.damping = config.get_double("material.damping", defaults.damping, Range{0, 1, true, false});
+  // Added after artifacts existed: its default is not recorded, so that
+  // those keep their names (Config::get_choice).
+  using dem::StiffnessReading;
+  const std::string reading = config.get_choice(
+      "material.stiffness_reading",
+      {dem::stiffness_reading_name(StiffnessReading::ball_property),
+       dem::stiffness_reading_name(StiffnessReading::contact_property)},
+      /*omit_default=*/true);
+  m.stiffness_reading = *dem::stiffness_reading_named(reading);
   // Only an overflow in the unit conversion can still fail here.
   dem::validate(m);
   return m;

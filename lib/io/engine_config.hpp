@@ -11,7 +11,8 @@ namespace triax::io {
 // The unit factors (pa_per_kpa, ...) are io/units.hpp's.
 // material.density_kg_m3 (2530, (0, inf)), material.stiffness_mpa (400,
 // (0, inf)), material.wall_stiffness_n_m (1e7, (0, inf)), material.friction
-// (0.5, [0, inf)), material.damping (0.7, [0, 1)).
+// (0.5, [0, inf)), material.damping (0.7, [0, 1)),
+// material.stiffness_reading (ball_property or contact_property).
 dem::Material read_material(Config& config);
 
 // numerics.timestep_safety (0.2, (0, 1]), numerics.density_scale (1,

@@ -113,6 +113,10 @@ void write_state(ArtifactWriter& writer, const std::string& group, const dem::Sy
     write_attribute(g.get(), "stiffness_per_radius", s.material.stiffness_per_radius);
     write_attribute(g.get(), "wall_stiffness", s.material.wall_stiffness);
     write_attribute(g.get(), "damping", s.material.damping);
+    // Written only when not the default, so that states made before the
+    // option existed keep their bytes.
+    if (s.material.stiffness_reading != dem::Material{}.stiffness_reading)
+      write_attribute(g.get(), "stiffness_reading", dem::stiffness_reading_name(s.material.stiffness_reading));
     write_attribute(g.get(), "timestep_safety", s.numerics.timestep_safety);
     write_attribute(g.get(), "density_scale", s.numerics.density_scale);
     write_attribute(g.get(), "neighbour_skin", s.numerics.neighbour_skin);
@@ -182,6 +186,16 @@ class StateReader {
     if (check(H5Aexists(group(), name.c_str()), "look up attribute " + name) <= 0)
       refuse("attribute " + name + " of " + (prefix_.empty() ? "/" : prefix_) + " is missing: not a specimen state");
     return hdf5::read_double_attribute(group(), name);
+  }
+  dem::StiffnessReading stiffness_reading() {
+    if (check(H5Aexists(group(), "stiffness_reading"), "look up attribute stiffness_reading") <= 0)
+      return dem::Material{}.stiffness_reading;
+    const std::string name = hdf5::read_string_attribute(group(), "stiffness_reading");
+    const auto reading = dem::stiffness_reading_named(name);
+    if (!reading)
+      refuse("attribute stiffness_reading of " + (prefix_.empty() ? std::string("/") : prefix_) + " is '" + name +
+             "'; expected ball_property or contact_property");
+    return *reading;
   }
   double attribute(const std::string& name, double fallback) {
     return check(H5Aexists(group(), name.c_str()), "look up attribute " + name) > 0
@@ -284,6 +298,7 @@ dem::SystemState read_state_from(StateReader& in) {
   s.material.stiffness_per_radius = in.attribute("stiffness_per_radius", material.stiffness_per_radius);
   s.material.wall_stiffness = in.attribute("wall_stiffness", material.wall_stiffness);
   s.material.damping = in.attribute("damping", material.damping);
+  s.material.stiffness_reading = in.stiffness_reading();
   s.numerics.timestep_safety = in.attribute("timestep_safety", numerics.timestep_safety);
   s.numerics.density_scale = in.attribute("density_scale", numerics.density_scale);
   s.numerics.neighbour_skin = in.attribute("neighbour_skin", numerics.neighbour_skin);

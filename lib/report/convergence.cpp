@@ -66,7 +66,10 @@ ConvergenceRun read_run(const std::string& path, std::size_t k) {
   // The largest diameter, from any recorded state (radii do not change).
   const std::vector<std::string> states = io::list_groups(path, "/states");
   if (states.empty()) throw InputError(label(k, path) + ": a shear test without /states (the cell size needs one)");
-  const std::vector<double> radius = io::read_quantity(path, "/states/" + states.front() + "/particles/radius");
+  const std::string state = "/states/" + states.front();
+  if (io::has_attribute(path, state, "stiffness_reading"))
+    r.stiffness_reading = io::read_string_attribute(path, state, "stiffness_reading");
+  const std::vector<double> radius = io::read_quantity(path, state + "/particles/radius");
   if (radius.empty()) throw InputError(label(k, path) + ": a state without particles");
   // The cell's size as the pack states it, the cube root of its volume (a
   // small cell packs a little taller than wide): the volume from the
@@ -92,8 +95,17 @@ double sample_sd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-std::string test_label(double fines_content, double pressure_kpa) {
-  return fines_label(fines_content) + ", " + number(pressure_kpa) + " kPa";
+constexpr const char* kDefaultReading = "ball_property";
+
+std::string test_label(double fines_content, double pressure_kpa, const std::string& reading) {
+  return fines_label(fines_content) + ", " + number(pressure_kpa) + " kPa" +
+         (reading == kDefaultReading ? "" : ", " + reading + " stiffness");
+}
+
+// Whether any run used the other stiffness reading: then the tables say
+// which each row used (and, without one, read as they always did).
+bool readings_vary(const std::vector<ConvergenceRun>& runs) {
+  return std::any_of(runs.begin(), runs.end(), [](const ConvergenceRun& r) { return r.stiffness_reading != kDefaultReading; });
 }
 
 bool same_test(const ConvergenceGroup& a, const ConvergenceGroup& b) { return a.test == b.test; }
@@ -124,8 +136,10 @@ Figure curves_figure(const std::vector<ConvergenceRun>& runs, const std::vector<
     if (runs[k].has_networks() && runs[k].fine_particles > 0) with_networks.push_back(k);
   const bool networks = !with_networks.empty() && with_networks.size() <= kMostRunsWithNetworks;
   Figure f;
-  f.name = "curves_" + fines_stem(first.fines_content) + "_" + kpa_stem(first.confining_pressure);
-  f.title = "Stress-ratio curves, " + test_label(first.fines_content, first.confining_pressure / 1e3);
+  f.name = "curves_" + fines_stem(first.fines_content) + "_" + kpa_stem(first.confining_pressure) +
+           (first.stiffness_reading == kDefaultReading ? "" : "_" + first.stiffness_reading);
+  f.title = "Stress-ratio curves, " +
+            test_label(first.fines_content, first.confining_pressure / 1e3, first.stiffness_reading);
   f.caption = "The study's Figs. 11 and 16: every run of this test (its cell, inertial number and e at the start "
               "of the shear in the legend), the stress ratio q/p from the walls" +
               std::string(networks ? " (top) and the C-C (lines), C-F (dashed) and F-F (points) contact networks' "
@@ -185,8 +199,10 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
   std::vector<std::size_t> order(runs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::tie(runs[a].fines_content, runs[a].confining_pressure, runs[a].cell_over_d_max, runs[a].input) <
-           std::tie(runs[b].fines_content, runs[b].confining_pressure, runs[b].cell_over_d_max, runs[b].input);
+    return std::tie(runs[a].fines_content, runs[a].confining_pressure, runs[a].stiffness_reading,
+                    runs[a].cell_over_d_max, runs[a].input) <
+           std::tie(runs[b].fines_content, runs[b].confining_pressure, runs[b].stiffness_reading,
+                    runs[b].cell_over_d_max, runs[b].input);
   });
   std::vector<ConvergenceGroup> groups;
   std::vector<double> group_fines, group_cell_first;  // the first run's, for clustering
@@ -196,14 +212,15 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
     for (std::size_t i = 0; i < groups.size() && !g; ++i)
       if (std::abs(group_fines[i] - r.fines_content) <= fines_tolerance &&
           groups[i].pressure_kpa == r.confining_pressure / 1e3 &&
+          groups[i].stiffness_reading == r.stiffness_reading &&
           std::abs(groups[i].inertial_number - r.inertial_number) <= 1e-9 * r.inertial_number &&
           std::abs(r.cell_over_d_max - group_cell_first[i]) <= kSameCell * group_cell_first[i])
         g = &groups[i];
     if (!g) {
-      std::size_t test = groups.size();  // a new test unless one at this f_c and pressure exists
+      std::size_t test = groups.size();  // a new test unless one at this f_c, pressure and reading exists
       for (std::size_t i = 0; i < groups.size(); ++i)
         if (std::abs(group_fines[i] - r.fines_content) <= fines_tolerance &&
-            groups[i].pressure_kpa == r.confining_pressure / 1e3)
+            groups[i].pressure_kpa == r.confining_pressure / 1e3 && groups[i].stiffness_reading == r.stiffness_reading)
           test = groups[i].test;
       groups.emplace_back();
       g = &groups.back();
@@ -211,6 +228,7 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
       g->fines_content = r.fines_content;
       g->pressure_kpa = r.confining_pressure / 1e3;
       g->inertial_number = r.inertial_number;
+      g->stiffness_reading = r.stiffness_reading;
       group_fines.push_back(r.fines_content);
       group_cell_first.push_back(r.cell_over_d_max);
     }
@@ -276,6 +294,12 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
                             number(100 * g.peak_strain_mean, 3), number(g.final_stress_ratio_mean),
                             number(100 * g.final_volumetric_strain_mean, 3), signed_number(g.peak_minus_slowest),
                             signed_number(g.peak_minus_largest)});
+  const bool readings = readings_vary(runs);
+  if (readings) {  // beside the pressure
+    summary.columns.insert(summary.columns.begin() + 2, "stiffness reading");
+    for (std::size_t k = 0; k < groups.size(); ++k)
+      summary.rows[k].insert(summary.rows[k].begin() + 2, groups[k].stiffness_reading);
+  }
   summary.note = "Groups: tests at one f_c, σ_c and I on cells within 10 % of each other (their seeds); sd is the "
                  "sample standard deviation of their peaks. Contraction is ε_v > 0. The last two columns are the "
                  "mean peak minus that of the same test at the smallest I on the same cell, and at the largest "
@@ -289,10 +313,10 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
   std::vector<std::size_t> order(runs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::make_tuple(runs[a].fines_content, runs[a].confining_pressure, runs[a].cell_over_d_max,
-                           -runs[a].inertial_number) < std::make_tuple(runs[b].fines_content,
-                                                                        runs[b].confining_pressure,
-                                                                        runs[b].cell_over_d_max, -runs[b].inertial_number);
+    return std::make_tuple(runs[a].fines_content, runs[a].confining_pressure, runs[a].stiffness_reading,
+                           runs[a].cell_over_d_max, -runs[a].inertial_number) <
+           std::make_tuple(runs[b].fines_content, runs[b].confining_pressure, runs[b].stiffness_reading,
+                           runs[b].cell_over_d_max, -runs[b].inertial_number);
   });
   for (std::size_t k : order) {
     const ConvergenceRun& r = runs[k];
@@ -300,7 +324,9 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
                          number(r.confining_pressure / 1e3), number(r.cell_over_d_max, 4), std::to_string(r.particles),
                          number(r.inertial_number, 2), number(r.strain_rate, 4), number(r.peak_stress_ratio),
                          number(100 * r.peak_axial_strain, 3), number(100 * r.final_axial_strain, 3)});
+    if (readings) each.rows.back().insert(each.rows.back().begin() + 3, r.stiffness_reading);
   }
+  if (readings) each.columns.insert(each.columns.begin() + 3, "stiffness reading");
   plan.tables.push_back(each);
 
   TextTable networks;
@@ -358,7 +384,8 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
     std::vector<const ConvergenceGroup*> sorted = list;
     std::sort(sorted.begin(), sorted.end(),
               [](const auto* a, const auto* b) { return a->inertial_number < b->inertial_number; });
-    const std::string title = test_label(sorted.front()->fines_content, sorted.front()->pressure_kpa) + ", " +
+    const std::string title = test_label(sorted.front()->fines_content, sorted.front()->pressure_kpa,
+                                         sorted.front()->stiffness_reading) + ", " +
                               number(sorted.front()->cell_over_d_max, 3) + " d_max";
     Series peak{title, Series::Style::linespoints, {}, {}, {}, {}, 0, 0, ""};
     Series dilation{title, Series::Style::linespoints, {}, {}, {}, {}, 0, 1, ""};
@@ -385,7 +412,8 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
   for (const auto& [key, list] : by_rate) {
     if (list.size() < 2) continue;
     const std::string title =
-        test_label(list.front()->fines_content, list.front()->pressure_kpa) + ", I = " + number(key.second, 2);
+        test_label(list.front()->fines_content, list.front()->pressure_kpa, list.front()->stiffness_reading) +
+        ", I = " + number(key.second, 2);
     Series s{title, Series::Style::error_bars, {}, {}, {}, {}, 0, 0, ""};
     for (const ConvergenceGroup* g : list) {  // groups are sorted by cell within a test
       s.x.push_back(g->cell_over_d_max);

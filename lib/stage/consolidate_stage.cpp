@@ -79,6 +79,10 @@ void check_material(const std::string& in_path, const dem::Material& config, con
   same("material.density_kg_m3", config.density, state.density, 1.0);
   same("material.stiffness_mpa", config.stiffness_per_radius, state.stiffness_per_radius, io::pa_per_mpa);
   same("material.wall_stiffness_n_m", config.wall_stiffness, state.wall_stiffness, 1.0);
+  if (config.stiffness_reading != state.stiffness_reading)
+    throw InputError(std::string("material.stiffness_reading = ") + dem::stiffness_reading_name(config.stiffness_reading) +
+                     " differs from " + in_path + "'s " + dem::stiffness_reading_name(state.stiffness_reading) +
+                     ": give every stage the material the specimen was made with");
 }
 
 // The consolidate.*, material.* and numerics.* keys, read and validated.

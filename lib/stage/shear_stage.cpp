@@ -79,9 +79,10 @@ std::string list_kpa(const std::vector<OfferedState>& states) {
 void warn_if_material_differs(const std::string& input, const dem::Material& state, const dem::Material& now) {
   const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-12 * std::max(std::abs(a), std::abs(b)); };
   if (differs(state.stiffness_per_radius, now.stiffness_per_radius) ||
-      differs(state.wall_stiffness, now.wall_stiffness) || differs(state.density, now.density))
+      differs(state.wall_stiffness, now.wall_stiffness) || differs(state.density, now.density) ||
+      state.stiffness_reading != now.stiffness_reading)
     std::cerr << kProgram << ": warning: " << input
-              << " was made with another density or stiffness than material.* gives; the shear uses material.*\n";
+              << " was made with another density, stiffness or stiffness reading than material.* gives; the shear uses material.*\n";
 }
 
 void warn_inertial(double inertial_number, double limit, const char* when, const protocols::ShearProtocol& shear) {

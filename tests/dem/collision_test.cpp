@@ -91,6 +91,58 @@ TEST(Collision, SphereOnWallUsesTheSeriesWallStiffness) {
   EXPECT_EQ(system.walls().normal_force[0], 0.0);
 }
 
+// The other reading of Table 2's stiffness (PHYSICS.md): the contact, not
+// the ball, carries k0 r, with r the harmonic mean radius for unequal balls,
+// and a wall contact is the wall's 1e7 N/m itself.
+Material contact_property_reading() {
+  Material m = testing::undamped();
+  m.stiffness_reading = StiffnessReading::contact_property;
+  return m;
+}
+
+TEST(Collision, ContactPropertyReadingGivesUnequalSpheresK0TimesTheHarmonicMeanRadius) {
+  const double r1 = kCoarseRadius, r2 = kCoarseRadius / 3, v0 = 0.01;
+  ParticleSet ps;
+  ps.add(Vec3(-r1 - 1e-7, 0, 0), r1, Fraction::coarse);
+  ps.add(Vec3(r2 + 1e-7, 0, 0), r2, Fraction::fine);
+  ps.velocity[0] = Vec3(v0, 0, 0);
+  ps.velocity[1] = Vec3(-v0, 0, 0);
+  const double box = 10 * r1;
+  System system(ps, make_box_walls(Vec3::Constant(-box), Vec3::Constant(box)), contact_property_reading(),
+                testing::with_safety(0.01));
+  const auto gap = [r1, r2](const System& s) {
+    return (s.particles().position[1] - s.particles().position[0]).norm() - r1 - r2;
+  };
+  const auto speed = [](const System& s) {
+    return s.particles().velocity[0].x() - s.particles().velocity[1].x();
+  };
+  const Impact impact = measure_impact(system, gap, speed);
+
+  const double k0 = system.material().stiffness_per_radius;
+  const double kn = k0 * 2 * r1 * r2 / (r1 + r2);
+  const double m_eff = system.mass(0) * system.mass(1) / (system.mass(0) + system.mass(1));
+  EXPECT_NEAR(impact.duration / (std::numbers::pi * std::sqrt(m_eff / kn)), 1.0, 1e-3);
+  EXPECT_NEAR(-impact.speed_out / impact.speed_in, 1.0, 1e-3);
+}
+
+TEST(Collision, ContactPropertyReadingGivesAWallContactTheWallStiffness) {
+  const double r = kCoarseRadius, v0 = 0.01;
+  ParticleSet ps;
+  ps.add(Vec3(r + 1e-7, 0, 0), r, Fraction::coarse);
+  ps.velocity[0] = Vec3(-v0, 0, 0);
+  System system(ps, make_box_walls(Vec3(0, -5 * r, -5 * r), Vec3(10 * r, 5 * r, 5 * r)),
+                contact_property_reading(), testing::with_safety(0.01));
+  const auto gap = [](const System& s) { return s.particles().position[0].x() - kCoarseRadius; };
+  const auto speed = [](const System& s) { return s.particles().velocity[0].x(); };
+  const Impact impact = measure_impact(system, gap, speed);
+
+  const double k_w = system.material().wall_stiffness;
+  EXPECT_NEAR(impact.duration / (std::numbers::pi * std::sqrt(system.mass(0) / k_w)), 1.0, 1e-3);
+  EXPECT_NEAR(-impact.speed_out / impact.speed_in, 1.0, 1e-3);
+  // The time step follows the stiffest contact, here the wall's.
+  EXPECT_DOUBLE_EQ(system.critical_timestep(), std::sqrt(system.mass(0) / k_w));
+}
+
 TEST(Collision, DampedSphereBetweenWallsComesToRest) {
   // A sphere squeezed between two walls is a mass on two springs; local
   // damping with alpha = 0.7 must bring it to rest at the centre.

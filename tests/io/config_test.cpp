@@ -257,6 +257,25 @@ TEST_F(ConfigTest, EmptyFileAndEmptyReadGiveDefaults) {
   EXPECT_NE(error_of([&] { Config::from_file(write("scalar.yaml", "3\n")); }).find("mapping"), std::string::npos);
 }
 
+TEST_F(ConfigTest, ChoicesRefuseOthersAndMayLeaveTheirDefaultUnrecorded) {
+  Config config;
+  EXPECT_EQ(config.get_choice("a.kept", {"x", "y"}), "x");
+  EXPECT_EQ(config.get_choice("a.omitted", {"x", "y"}, /*omit_default=*/true), "x");
+  config.set("a.given=y");
+  EXPECT_EQ(config.get_choice("a.given", {"x", "y"}, true), "y");
+  EXPECT_EQ(config.resolved_yaml(), "a:\n  given: \"y\"\n  kept: \"x\"\n");
+
+  Config bad;
+  bad.set("a.b=z");
+  const std::string message = error_of([&] { bad.get_choice("a.b", {"x", "y"}); });
+  EXPECT_EQ(message, "--set: a.b = z is not one of x, y");
+  Config explicit_default;  // given at its default: the same run as not given
+  explicit_default.set("a.b=x");
+  EXPECT_EQ(explicit_default.get_choice("a.b", {"x", "y"}, true), "x");
+  EXPECT_NO_THROW(explicit_default.require_all_used());
+  EXPECT_EQ(explicit_default.resolved_yaml(), Config().resolved_yaml());
+}
+
 TEST(RangeTest, Describe) {
   EXPECT_EQ((Range{0, 1, true, false}).describe(), "[0, 1)");
   EXPECT_EQ((Range{0, inf, false, false}).describe(), "(0, inf)");
@@ -277,6 +296,19 @@ TEST(EngineConfigTest, DefaultsAreTheStudyValuesInSi) {
   EXPECT_EQ(numerics.density_scale, 1.0);
   EXPECT_EQ(numerics.neighbour_skin, 0.2);
   EXPECT_NE(config.resolved_yaml().find("stiffness_mpa: 400\n"), std::string::npos);
+  EXPECT_EQ(material.stiffness_reading, dem::StiffnessReading::ball_property);
+  EXPECT_EQ(config.resolved_yaml().find("stiffness_reading"), std::string::npos);  // added later: unrecorded
+}
+
+TEST(EngineConfigTest, StiffnessReadingIsAChoiceRecordedWhenNotTheDefault) {
+  Config config;
+  config.set("material.stiffness_reading=contact_property");
+  EXPECT_EQ(read_material(config).stiffness_reading, dem::StiffnessReading::contact_property);
+  EXPECT_NE(config.resolved_yaml().find("stiffness_reading: \"contact_property\"\n"), std::string::npos);
+  Config bad;
+  bad.set("material.stiffness_reading=contact");
+  EXPECT_EQ(error_of([&] { read_material(bad); }),
+            "--set: material.stiffness_reading = contact is not one of ball_property, contact_property");
 }
 
 TEST(EngineConfigTest, RangesMatchTheEngineValidation) {

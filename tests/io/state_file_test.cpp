@@ -389,6 +389,30 @@ TEST_F(StateFileTest, PublicTableAloneIsReadWithDefaults) {
   EXPECT_NO_THROW(dem::System{back});
 }
 
+TEST_F(StateFileTest, StiffnessReadingIsWrittenOnlyWhenNotTheDefault) {
+  dem::System system = random_system(5);
+  dem::SystemState state = system.state();
+  const std::string ball = file("ball.h5"), contact = file("contact.h5"), bad = file("bad.h5");
+  write_state_file(ball, state);
+  EXPECT_FALSE(has_attribute(ball, "/", "stiffness_reading"));  // the bytes of states made before it
+  EXPECT_EQ(read_state(ball).material.stiffness_reading, dem::StiffnessReading::ball_property);
+
+  state.material.stiffness_reading = dem::StiffnessReading::contact_property;
+  write_state_file(contact, state);
+  EXPECT_EQ(read_string_attribute(contact, "/", "stiffness_reading"), "contact_property");
+  EXPECT_EQ(read_state(contact).material.stiffness_reading, dem::StiffnessReading::contact_property);
+
+  write_state_file(bad, state);
+  {
+    const hdf5::Id f = open_for_editing(bad);
+    hdf5::check(H5Adelete(f.get(), "stiffness_reading"), "delete");
+    hdf5::write_attribute(f.get(), "stiffness_reading", std::string("per_ball"));
+  }
+  const std::string message = error_of([&] { read_state(bad); });
+  EXPECT_NE(message.find(bad), std::string::npos) << message;
+  EXPECT_NE(message.find("'per_ball'; expected ball_property or contact_property"), std::string::npos) << message;
+}
+
 TEST_F(StateFileTest, DatasetsAndAttributesRoundTrip) {
   const std::string path = file("datasets.h5");
   {

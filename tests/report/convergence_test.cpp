@@ -80,6 +80,43 @@ TEST(ConvergenceGroups, OtherFinesOrPressureIsAnotherTest) {
   EXPECT_EQ(groups[3].peak_minus_slowest, 0.0);
 }
 
+TEST(ConvergenceGroups, AnotherStiffnessReadingIsAnotherTestWithItsOwnLinesAndCurves) {
+  std::vector<ConvergenceRun> runs = study();
+  for (ConvergenceRun r : study()) {  // the same tests under the contact reading, 0.1 lower
+    r.input += 10;
+    r.stiffness_reading = "contact_property";
+    r.peak_stress_ratio -= 0.1;
+    runs.push_back(r);
+  }
+  const std::vector<ConvergenceGroup> groups = group_convergence_runs(runs, 0.01);
+  ASSERT_EQ(groups.size(), 6u);
+  for (const ConvergenceGroup& g : groups) {
+    EXPECT_EQ(g.test, g.stiffness_reading == "ball_property" ? groups.front().test : groups.back().test);
+    for (std::size_t k : g.runs) EXPECT_EQ(runs[k].stiffness_reading, g.stiffness_reading);
+  }
+  EXPECT_NE(groups.front().test, groups.back().test);
+  // Differences stay within a reading: the contact runs' 8 d_max fast group
+  // is 0.04 over its own slow one, as the ball runs' is.
+  for (const ConvergenceGroup& g : groups)
+    if (g.inertial_number == 1e-3 && std::abs(g.cell_over_d_max - 8) < 0.5) {
+      EXPECT_NEAR(g.peak_minus_slowest, 0.04, 1e-12);
+    }
+
+  const ConvergencePlan plan = convergence_plan(runs, groups, {});
+  EXPECT_EQ(figure(plan, "convergence_rate")->series.size(), 4u);  // a specimen and its dilation, per reading
+  EXPECT_EQ(figure(plan, "convergence_size")->series.size(), 2u);
+  EXPECT_NE(figure(plan, "curves_fc20_100kpa"), nullptr);
+  const Figure* contact = figure(plan, "curves_fc20_100kpa_contact_property");
+  ASSERT_NE(contact, nullptr);
+  EXPECT_NE(contact->title.find("contact_property stiffness"), std::string::npos) << contact->title;
+  EXPECT_EQ(plan.tables[0].columns[2], "stiffness reading");
+  EXPECT_EQ(plan.tables[0].rows.back()[2], "contact_property");
+  EXPECT_EQ(plan.tables[1].columns[3], "stiffness reading");
+  // Default runs alone: no such column.
+  const std::vector<ConvergenceRun> ball = study();
+  EXPECT_EQ(convergence_plan(ball, group_convergence_runs(ball, 0.01), {}).tables[0].columns[2], "cell / d_max");
+}
+
 TEST(ConvergencePlan, DrawsRateAndSizeFiguresFromTheGroups) {
   const std::vector<ConvergenceRun> runs = study();
   const std::vector<ConvergenceGroup> groups = group_convergence_runs(runs, 0.01);

@@ -343,6 +343,18 @@ TEST(ConsolidateStage, FileThatIsNotAStateIsRefusedNamingIt) {
   EXPECT_FALSE(fs::exists(dir / "consolidation.h5"));
 }
 
+TEST(ConsolidateStage, AnotherStiffnessReadingThanTheSpecimensIsRefused) {
+  const std::string out = (test_dir("other_reading") / "consolidation.h5").string();
+  const Outcome outcome =
+      run_stage(options_for(out, {kPressuresSet, "material.stiffness_reading=contact_property"}, loose_input()));
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_NE(outcome.errors.find("material.stiffness_reading = contact_property differs from " + loose_input() +
+                                "'s ball_property"),
+            std::string::npos)
+      << outcome.errors;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(ConsolidateStage, UnknownKeyIsRefused) {
   const std::string out = (test_dir("unknown_key") / "consolidation.h5").string();
   const Outcome outcome = run_stage(options_for(out, {kPressuresSet, "consolidate.pressure_kpa=[10]"}, loose_input()));
