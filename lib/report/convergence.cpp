@@ -1,6 +1,7 @@
 #include "report/convergence.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <tuple>
 
 #include "core/input_error.hpp"
+#include "dem/material.hpp"
 #include "io/artifact_file.hpp"
 #include "io/artifact_values.hpp"
 #include "io/data_hash.hpp"
@@ -68,7 +70,11 @@ ConvergenceRun read_run(const std::string& path, std::size_t k) {
   if (states.empty()) throw InputError(label(k, path) + ": a shear test without /states (the cell size needs one)");
   const std::string state = "/states/" + states.front();
   if (io::has_attribute(path, state, "stiffness_reading"))
-    r.stiffness_reading = io::read_string_attribute(path, state, "stiffness_reading");
+    r.stiffness = io::read_string_attribute(path, state, "stiffness_reading");
+  const double k0 = io::has_attribute(path, state, "stiffness_per_radius")
+                        ? io::read_double_attribute(path, state, "stiffness_per_radius")
+                        : dem::Material{}.stiffness_per_radius;  // a starred attribute (state_file.hpp)
+  if (k0 != dem::Material{}.stiffness_per_radius) r.stiffness += ", k0 " + number(k0 / 1e6) + " MPa";
   const std::vector<double> radius = io::read_quantity(path, state + "/particles/radius");
   if (radius.empty()) throw InputError(label(k, path) + ": a state without particles");
   // The cell's size as the pack states it, the cube root of its volume (a
@@ -95,17 +101,29 @@ double sample_sd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-constexpr const char* kDefaultReading = "ball_property";
+constexpr const char* kStudyStiffness = "ball_property";  // at the study's k0
 
-std::string test_label(double fines_content, double pressure_kpa, const std::string& reading) {
+std::string test_label(double fines_content, double pressure_kpa, const std::string& stiffness) {
   return fines_label(fines_content) + ", " + number(pressure_kpa) + " kPa" +
-         (reading == kDefaultReading ? "" : ", " + reading + " stiffness");
+         (stiffness == kStudyStiffness ? "" : ", stiffness " + stiffness);
 }
 
-// Whether any run used the other stiffness reading: then the tables say
-// which each row used (and, without one, read as they always did).
-bool readings_vary(const std::vector<ConvergenceRun>& runs) {
-  return std::any_of(runs.begin(), runs.end(), [](const ConvergenceRun& r) { return r.stiffness_reading != kDefaultReading; });
+// "contact_property" -> "_contact_property", "ball_property, k0 800 MPa" ->
+// "_ball_property_k0_800_MPa": a figure name's suffix.
+std::string stiffness_stem(const std::string& stiffness) {
+  if (stiffness == kStudyStiffness) return "";
+  std::string stem = "_";
+  for (char c : stiffness) {
+    if (std::isalnum(static_cast<unsigned char>(c))) stem += c;
+    else if (stem.back() != '_') stem += '_';
+  }
+  return stem;
+}
+
+// Whether any run used another stiffness than the study's: then the tables
+// say which each row used (and, without one, read as they always did).
+bool stiffness_varies(const std::vector<ConvergenceRun>& runs) {
+  return std::any_of(runs.begin(), runs.end(), [](const ConvergenceRun& r) { return r.stiffness != kStudyStiffness; });
 }
 
 bool same_test(const ConvergenceGroup& a, const ConvergenceGroup& b) { return a.test == b.test; }
@@ -137,9 +155,9 @@ Figure curves_figure(const std::vector<ConvergenceRun>& runs, const std::vector<
   const bool networks = !with_networks.empty() && with_networks.size() <= kMostRunsWithNetworks;
   Figure f;
   f.name = "curves_" + fines_stem(first.fines_content) + "_" + kpa_stem(first.confining_pressure) +
-           (first.stiffness_reading == kDefaultReading ? "" : "_" + first.stiffness_reading);
+           stiffness_stem(first.stiffness);
   f.title = "Stress-ratio curves, " +
-            test_label(first.fines_content, first.confining_pressure / 1e3, first.stiffness_reading);
+            test_label(first.fines_content, first.confining_pressure / 1e3, first.stiffness);
   f.caption = "The study's Figs. 11 and 16: every run of this test (its cell, inertial number and e at the start "
               "of the shear in the legend), the stress ratio q/p from the walls" +
               std::string(networks ? " (top) and the C-C (lines), C-F (dashed) and F-F (points) contact networks' "
@@ -199,9 +217,9 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
   std::vector<std::size_t> order(runs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::tie(runs[a].fines_content, runs[a].confining_pressure, runs[a].stiffness_reading,
+    return std::tie(runs[a].fines_content, runs[a].confining_pressure, runs[a].stiffness,
                     runs[a].cell_over_d_max, runs[a].input) <
-           std::tie(runs[b].fines_content, runs[b].confining_pressure, runs[b].stiffness_reading,
+           std::tie(runs[b].fines_content, runs[b].confining_pressure, runs[b].stiffness,
                     runs[b].cell_over_d_max, runs[b].input);
   });
   std::vector<ConvergenceGroup> groups;
@@ -212,7 +230,7 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
     for (std::size_t i = 0; i < groups.size() && !g; ++i)
       if (std::abs(group_fines[i] - r.fines_content) <= fines_tolerance &&
           groups[i].pressure_kpa == r.confining_pressure / 1e3 &&
-          groups[i].stiffness_reading == r.stiffness_reading &&
+          groups[i].stiffness == r.stiffness &&
           std::abs(groups[i].inertial_number - r.inertial_number) <= 1e-9 * r.inertial_number &&
           std::abs(r.cell_over_d_max - group_cell_first[i]) <= kSameCell * group_cell_first[i])
         g = &groups[i];
@@ -220,7 +238,7 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
       std::size_t test = groups.size();  // a new test unless one at this f_c, pressure and reading exists
       for (std::size_t i = 0; i < groups.size(); ++i)
         if (std::abs(group_fines[i] - r.fines_content) <= fines_tolerance &&
-            groups[i].pressure_kpa == r.confining_pressure / 1e3 && groups[i].stiffness_reading == r.stiffness_reading)
+            groups[i].pressure_kpa == r.confining_pressure / 1e3 && groups[i].stiffness == r.stiffness)
           test = groups[i].test;
       groups.emplace_back();
       g = &groups.back();
@@ -228,7 +246,7 @@ std::vector<ConvergenceGroup> group_convergence_runs(const std::vector<Convergen
       g->fines_content = r.fines_content;
       g->pressure_kpa = r.confining_pressure / 1e3;
       g->inertial_number = r.inertial_number;
-      g->stiffness_reading = r.stiffness_reading;
+      g->stiffness = r.stiffness;
       group_fines.push_back(r.fines_content);
       group_cell_first.push_back(r.cell_over_d_max);
     }
@@ -294,11 +312,11 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
                             number(100 * g.peak_strain_mean, 3), number(g.final_stress_ratio_mean),
                             number(100 * g.final_volumetric_strain_mean, 3), signed_number(g.peak_minus_slowest),
                             signed_number(g.peak_minus_largest)});
-  const bool readings = readings_vary(runs);
-  if (readings) {  // beside the pressure
-    summary.columns.insert(summary.columns.begin() + 2, "stiffness reading");
+  const bool varied = stiffness_varies(runs);
+  if (varied) {  // beside the pressure
+    summary.columns.insert(summary.columns.begin() + 2, "stiffness");
     for (std::size_t k = 0; k < groups.size(); ++k)
-      summary.rows[k].insert(summary.rows[k].begin() + 2, groups[k].stiffness_reading);
+      summary.rows[k].insert(summary.rows[k].begin() + 2, groups[k].stiffness);
   }
   summary.note = "Groups: tests at one f_c, σ_c and I on cells within 10 % of each other (their seeds); sd is the "
                  "sample standard deviation of their peaks. Contraction is ε_v > 0. The last two columns are the "
@@ -313,9 +331,9 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
   std::vector<std::size_t> order(runs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::make_tuple(runs[a].fines_content, runs[a].confining_pressure, runs[a].stiffness_reading,
+    return std::make_tuple(runs[a].fines_content, runs[a].confining_pressure, runs[a].stiffness,
                            runs[a].cell_over_d_max, -runs[a].inertial_number) <
-           std::make_tuple(runs[b].fines_content, runs[b].confining_pressure, runs[b].stiffness_reading,
+           std::make_tuple(runs[b].fines_content, runs[b].confining_pressure, runs[b].stiffness,
                            runs[b].cell_over_d_max, -runs[b].inertial_number);
   });
   for (std::size_t k : order) {
@@ -324,9 +342,9 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
                          number(r.confining_pressure / 1e3), number(r.cell_over_d_max, 4), std::to_string(r.particles),
                          number(r.inertial_number, 2), number(r.strain_rate, 4), number(r.peak_stress_ratio),
                          number(100 * r.peak_axial_strain, 3), number(100 * r.final_axial_strain, 3)});
-    if (readings) each.rows.back().insert(each.rows.back().begin() + 3, r.stiffness_reading);
+    if (varied) each.rows.back().insert(each.rows.back().begin() + 3, r.stiffness);
   }
-  if (readings) each.columns.insert(each.columns.begin() + 3, "stiffness reading");
+  if (varied) each.columns.insert(each.columns.begin() + 3, "stiffness");
   plan.tables.push_back(each);
 
   TextTable networks;
@@ -385,7 +403,7 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
     std::sort(sorted.begin(), sorted.end(),
               [](const auto* a, const auto* b) { return a->inertial_number < b->inertial_number; });
     const std::string title = test_label(sorted.front()->fines_content, sorted.front()->pressure_kpa,
-                                         sorted.front()->stiffness_reading) + ", " +
+                                         sorted.front()->stiffness) + ", " +
                               number(sorted.front()->cell_over_d_max, 3) + " d_max";
     Series peak{title, Series::Style::linespoints, {}, {}, {}, {}, 0, 0, ""};
     Series dilation{title, Series::Style::linespoints, {}, {}, {}, {}, 0, 1, ""};
@@ -412,7 +430,7 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
   for (const auto& [key, list] : by_rate) {
     if (list.size() < 2) continue;
     const std::string title =
-        test_label(list.front()->fines_content, list.front()->pressure_kpa, list.front()->stiffness_reading) +
+        test_label(list.front()->fines_content, list.front()->pressure_kpa, list.front()->stiffness) +
         ", I = " + number(key.second, 2);
     Series s{title, Series::Style::error_bars, {}, {}, {}, {}, 0, 0, ""};
     for (const ConvergenceGroup* g : list) {  // groups are sorted by cell within a test

@@ -32,9 +32,10 @@ struct ConvergenceRun {
   double peak_stress_ratio = 0, peak_axial_strain = 0;
   double final_axial_strain = 0, final_stress_ratio = 0, final_volumetric_strain = 0;
   long fine_particles = 0;
-  // material.stiffness_reading of the sheared state: a test run under the
-  // other reading is another test (its own lines, rows and curves).
-  std::string stiffness_reading = "ball_property";
+  // The sheared state's material.stiffness_reading, with its k0 when not
+  // the study's 400 MPa ("ball_property, k0 800 MPa"): a test run with
+  // another stiffness is another test (its own lines, rows and curves).
+  std::string stiffness = "ball_property";
   // Along the test (/history): the walls' stress ratio and the ball-ball
   // networks' in the paper's form (Eqs. 6-8: von Mises deviator over the
   // specimen's p; subnetwork_shares.hpp). The network columns are empty
@@ -50,15 +51,15 @@ struct ConvergenceRun {
 std::vector<ConvergenceRun> read_convergence_runs(const std::vector<std::string>& paths,
                                                   std::vector<InputArtifact>& files);
 
-// Tests at one fines content, pressure, stiffness reading, inertial number
+// Tests at one fines content, pressure, stiffness, inertial number
 // and cell size:
 // cells within 10 % of each other are one size (the pack makes a cell
 // within 5 % of its target; seeds differ by less), and the group's runs
 // are its seeds.
 struct ConvergenceGroup {
-  std::size_t test = 0;  // equal for the groups of one fines content, pressure and stiffness reading
+  std::size_t test = 0;  // equal for the groups of one fines content, pressure and stiffness
   double fines_content = 0, pressure_kpa = 0, inertial_number = 0;
-  std::string stiffness_reading;
+  std::string stiffness;
   double cell_over_d_max = 0;  // the runs' mean
   std::vector<std::size_t> runs;  // indices into the run list
   double particles = 0;           // mean

@@ -69,12 +69,12 @@ void write_convergence_artifact(io::ArtifactWriter& writer, const std::vector<Co
                       "peak_axial_strain", "final_stress_ratio", "final_volumetric_strain", "peak_minus_slowest",
                       "peak_minus_largest"},
                      rows, {"1", "kPa", "1", "1", "1", "1", "1", "1", "1", "1", "1", "1", "1", "1"});
-  // Which stiffness reading each row used, when not all used the default
-  // (so that a report of default runs keeps its bytes).
-  std::vector<std::string> readings;
-  for (const ConvergenceGroup& g : groups) readings.push_back(g.stiffness_reading);
-  if (std::any_of(readings.begin(), readings.end(), [](const std::string& r) { return r != "ball_property"; }))
-    writer.set_attribute("/groups", "stiffness_reading", readings);
+  // Which stiffness each row used, when not all used the study's (so that
+  // a report of those keeps its bytes).
+  std::vector<std::string> stiffnesses;
+  for (const ConvergenceGroup& g : groups) stiffnesses.push_back(g.stiffness);
+  if (std::any_of(stiffnesses.begin(), stiffnesses.end(), [](const std::string& r) { return r != "ball_property"; }))
+    writer.set_attribute("/groups", "stiffness", stiffnesses);
   rows.clear();
   for (const ConvergenceRun& r : runs) {
     const NetworksAtPeak at = networks_at_peak(r);

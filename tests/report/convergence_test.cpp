@@ -84,15 +84,15 @@ TEST(ConvergenceGroups, AnotherStiffnessReadingIsAnotherTestWithItsOwnLinesAndCu
   std::vector<ConvergenceRun> runs = study();
   for (ConvergenceRun r : study()) {  // the same tests under the contact reading, 0.1 lower
     r.input += 10;
-    r.stiffness_reading = "contact_property";
+    r.stiffness = "contact_property";
     r.peak_stress_ratio -= 0.1;
     runs.push_back(r);
   }
   const std::vector<ConvergenceGroup> groups = group_convergence_runs(runs, 0.01);
   ASSERT_EQ(groups.size(), 6u);
   for (const ConvergenceGroup& g : groups) {
-    EXPECT_EQ(g.test, g.stiffness_reading == "ball_property" ? groups.front().test : groups.back().test);
-    for (std::size_t k : g.runs) EXPECT_EQ(runs[k].stiffness_reading, g.stiffness_reading);
+    EXPECT_EQ(g.test, g.stiffness == "ball_property" ? groups.front().test : groups.back().test);
+    for (std::size_t k : g.runs) EXPECT_EQ(runs[k].stiffness, g.stiffness);
   }
   EXPECT_NE(groups.front().test, groups.back().test);
   // Differences stay within a reading: the contact runs' 8 d_max fast group
@@ -108,10 +108,15 @@ TEST(ConvergenceGroups, AnotherStiffnessReadingIsAnotherTestWithItsOwnLinesAndCu
   EXPECT_NE(figure(plan, "curves_fc20_100kpa"), nullptr);
   const Figure* contact = figure(plan, "curves_fc20_100kpa_contact_property");
   ASSERT_NE(contact, nullptr);
-  EXPECT_NE(contact->title.find("contact_property stiffness"), std::string::npos) << contact->title;
-  EXPECT_EQ(plan.tables[0].columns[2], "stiffness reading");
+  EXPECT_NE(contact->title.find("stiffness contact_property"), std::string::npos) << contact->title;
+  EXPECT_EQ(plan.tables[0].columns[2], "stiffness");
   EXPECT_EQ(plan.tables[0].rows.back()[2], "contact_property");
-  EXPECT_EQ(plan.tables[1].columns[3], "stiffness reading");
+  EXPECT_EQ(plan.tables[1].columns[3], "stiffness");
+  // k0 joins the label when it is not the study's; figure names keep to [A-Za-z0-9_].
+  for (ConvergenceRun& r : runs)
+    if (r.stiffness == "contact_property") r.stiffness = "ball_property, k0 800 MPa";
+  const ConvergencePlan stiffer = convergence_plan(runs, group_convergence_runs(runs, 0.01), {});
+  EXPECT_NE(figure(stiffer, "curves_fc20_100kpa_ball_property_k0_800_MPa"), nullptr);
   // Default runs alone: no such column.
   const std::vector<ConvergenceRun> ball = study();
   EXPECT_EQ(convergence_plan(ball, group_convergence_runs(ball, 0.01), {}).tables[0].columns[2], "cell / d_max");
