@@ -49,9 +49,25 @@ stages:
       shear.inertial_number: 1.0e-4
       material.stiffness_reading: "${reading}"
       material.stiffness_mpa: "${k0}"
+  shear_switched:
+    # The shear's share of the difference: the study's specimens (ball
+    # reading, 400 MPa), sheared at 800 MPa on the very fabric they were
+    # consolidated with (triax-shear warns and uses material.*: the
+    # contacts' forces double, and the servo lets the walls out to 100 kPa
+    # again before the strain grows).
+    program: triax-shear
+    sections: [shear, material, numerics]
+    foreach: {cell: [8], seed: "${seeds}"}
+    inputs: [{stage: consolidate, where: {reading: ball_property, k0: 400}}]
+    set:
+      shear.confining_pressure_kpa: 100
+      shear.inertial_number: 1.0e-4
+      material.stiffness_mpa: 800
   report:
     program: triax-report
     sections: [report]
+    # shear_switched is left out: its runs would pool with the 800 MPa
+    # arm's, whose specimens were packed at 800 MPa.
     inputs: [shear]
     set:
       report.layout: convergence
@@ -59,6 +75,8 @@ check:
   pack:
     void_ratio: {relative: 1.0e-3}
   shear:
+    peak_stress_ratio: {relative: 0.01}
+  shear_switched:
     peak_stress_ratio: {relative: 0.01}
   report:
     /groups/peak_stress_ratio: {relative: 0.01}

@@ -109,12 +109,12 @@ std::string test_label(double fines_content, double pressure_kpa, const std::str
 }
 
 // "contact_property" -> "_contact_property", "ball_property, k0 800 MPa" ->
-// "_ball_property_k0_800_MPa": a figure name's suffix.
+// "_ball_property_k0_800_mpa": a figure name's suffix ([a-z0-9_]).
 std::string stiffness_stem(const std::string& stiffness) {
   if (stiffness == kStudyStiffness) return "";
   std::string stem = "_";
   for (char c : stiffness) {
-    if (std::isalnum(static_cast<unsigned char>(c))) stem += c;
+    if (std::isalnum(static_cast<unsigned char>(c))) stem += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     else if (stem.back() != '_') stem += '_';
   }
   return stem;
@@ -440,6 +440,12 @@ ConvergencePlan convergence_plan(const std::vector<ConvergenceRun>& runs, const 
     }
     size.series.push_back(std::move(s));
   }
+  // A d_max of room either side, so that the end points' error bars are
+  // not drawn on the frame.
+  double smallest = INFINITY, largest = 0.0;
+  for (const Series& s : size.series)
+    for (double x : s.x) smallest = std::min(smallest, x), largest = std::max(largest, x);
+  if (!size.series.empty()) size.panels[0].x.min = smallest - 1.0, size.panels[0].x.max = largest + 1.0;
   if (size.series.empty())
     plan.not_drawn.push_back("convergence_size: no test was run on two cell sizes at one inertial number");
   else

@@ -112,11 +112,11 @@ TEST(ConvergenceGroups, AnotherStiffnessReadingIsAnotherTestWithItsOwnLinesAndCu
   EXPECT_EQ(plan.tables[0].columns[2], "stiffness");
   EXPECT_EQ(plan.tables[0].rows.back()[2], "contact_property");
   EXPECT_EQ(plan.tables[1].columns[3], "stiffness");
-  // k0 joins the label when it is not the study's; figure names keep to [A-Za-z0-9_].
+  // k0 joins the label when it is not the study's; figure names keep to [a-z0-9_].
   for (ConvergenceRun& r : runs)
     if (r.stiffness == "contact_property") r.stiffness = "ball_property, k0 800 MPa";
   const ConvergencePlan stiffer = convergence_plan(runs, group_convergence_runs(runs, 0.01), {});
-  EXPECT_NE(figure(stiffer, "curves_fc20_100kpa_ball_property_k0_800_MPa"), nullptr);
+  EXPECT_NE(figure(stiffer, "curves_fc20_100kpa_ball_property_k0_800_mpa"), nullptr);
   // Default runs alone: no such column.
   const std::vector<ConvergenceRun> ball = study();
   EXPECT_EQ(convergence_plan(ball, group_convergence_runs(ball, 0.01), {}).tables[0].columns[2], "cell / d_max");
