@@ -10,7 +10,6 @@
 #include <tuple>
 
 #include "core/input_error.hpp"
-#include "dem/material.hpp"
 #include "io/artifact_file.hpp"
 #include "io/artifact_values.hpp"
 #include "io/data_hash.hpp"
@@ -21,6 +20,10 @@ namespace triax::report {
 namespace {
 
 constexpr double kSameCell = 0.10;  // relative: cells closer than this are one size
+// Table 2's particle normal stiffness, k0 = 400 MPa (PHYSICS.md): a run at
+// another k0 says so in its stiffness label. (The report does not link
+// the engine, whose dem::Material holds the same value as its default.)
+constexpr double kStudyStiffnessPerRadius = 400e6;  // N/m per m
 // A test's curves figure draws the networks' panel for at most this many
 // runs: three curves a run, and a legend that still reads.
 constexpr std::size_t kMostRunsWithNetworks = 4;
@@ -73,8 +76,8 @@ ConvergenceRun read_run(const std::string& path, std::size_t k) {
     r.stiffness = io::read_string_attribute(path, state, "stiffness_reading");
   const double k0 = io::has_attribute(path, state, "stiffness_per_radius")
                         ? io::read_double_attribute(path, state, "stiffness_per_radius")
-                        : dem::Material{}.stiffness_per_radius;  // a starred attribute (state_file.hpp)
-  if (k0 != dem::Material{}.stiffness_per_radius) r.stiffness += ", k0 " + number(k0 / 1e6) + " MPa";
+                        : kStudyStiffnessPerRadius;  // a starred attribute (state_file.hpp)
+  if (k0 != kStudyStiffnessPerRadius) r.stiffness += ", k0 " + number(k0 / 1e6) + " MPa";
   const std::vector<double> radius = io::read_quantity(path, state + "/particles/radius");
   if (radius.empty()) throw InputError(label(k, path) + ": a state without particles");
   // The cell's size as the pack states it, the cube root of its volume (a
