@@ -3,7 +3,7 @@ set encoding utf8
 
 # The data, one block per series (values gnuplot cannot place left out).
 $d0 << EOD
-8.019700078980689 1.1087229421626765 0.05989249423312719
+8.019700078980689 1.1087229421626765 0.06696184422364326
 14.913051523712362 1.1336588415077533 0.02198734814368382
 EOD
 $d1 << EOD
@@ -12,7 +12,7 @@ $d1 << EOD
 EOD
 $d2 << EOD
 8.009845430322008 1.0075031711088276 0.03572097352094307
-14.915898679990732 1.1672296106077504 0.03563268854192133
+14.922749636536269 1.1564210577574972 0.031389786404385445
 EOD
 
 # Every text is printed as written (noenhanced terminals: f_c is not a subscript).
@@ -27,7 +27,7 @@ set output "convergence_size.svg"
 set title "Peak stress ratio against the cell size"
 set xlabel "cell size / d_max"
 unset logscale x
-set xrange [7.009845430322008:15.917328908266564]
+set xrange [7.009845430322008:15.922749636536269]
 set ylabel "peak stress ratio"
 unset logscale y
 set yrange [*:*]
@@ -42,7 +42,7 @@ set output "convergence_size.png"
 set title "Peak stress ratio against the cell size"
 set xlabel "cell size / d_max"
 unset logscale x
-set xrange [7.009845430322008:15.917328908266564]
+set xrange [7.009845430322008:15.922749636536269]
 set ylabel "peak stress ratio"
 unset logscale y
 set yrange [*:*]

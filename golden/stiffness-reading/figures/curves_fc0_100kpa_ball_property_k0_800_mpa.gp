@@ -3025,7 +3025,7 @@ EOD
 set key outside right top vertical
 set grid back lt 1 lc rgb '#d9d9d9'
 set lmargin 12
-set rmargin 43
+set rmargin 44
 
 set terminal svg size 900,650 dynamic font "Sans,12" noenhanced
 set output "curves_fc0_100kpa_ball_property_k0_800_mpa.svg"
@@ -3037,12 +3037,12 @@ set xrange [0:20]
 set ylabel "stress ratio η = q/p"
 unset logscale y
 set yrange [*:*]
-plot $d0 using 1:2 title "[1] 8.01 d_max, I 0.0001, e 0.729" with lines lw 1.5 lc rgb '#1f77b4', \
-  $d1 using 1:2 title "[5] 8.02 d_max, I 0.0001, e 0.737" with lines lw 1.5 lc rgb '#ff7f0e', \
-  $d2 using 1:2 title "[3] 8.04 d_max, I 0.0001, e 0.751" with lines lw 1.5 lc rgb '#2ca02c', \
-  $d3 using 1:2 title "[9] 14.9 d_max, I 0.0001, e 0.635" with lines lw 1.5 lc rgb '#d62728', \
-  $d4 using 1:2 title "[7] 14.9 d_max, I 0.0001, e 0.641" with lines lw 1.5 lc rgb '#9467bd', \
-  $d5 using 1:2 title "[8] 14.9 d_max, I 0.0001, e 0.642" with lines lw 1.5 lc rgb '#8c564b'
+plot $d0 using 1:2 title "[2] 8.01 d_max, I 0.0001, e 0.729" with lines lw 1.5 lc rgb '#1f77b4', \
+  $d1 using 1:2 title "[8] 8.02 d_max, I 0.0001, e 0.737" with lines lw 1.5 lc rgb '#ff7f0e', \
+  $d2 using 1:2 title "[5] 8.04 d_max, I 0.0001, e 0.751" with lines lw 1.5 lc rgb '#2ca02c', \
+  $d3 using 1:2 title "[14] 14.9 d_max, I 0.0001, e 0.635" with lines lw 1.5 lc rgb '#d62728', \
+  $d4 using 1:2 title "[10] 14.9 d_max, I 0.0001, e 0.641" with lines lw 1.5 lc rgb '#9467bd', \
+  $d5 using 1:2 title "[12] 14.9 d_max, I 0.0001, e 0.642" with lines lw 1.5 lc rgb '#8c564b'
 unset output
 
 set terminal pngcairo size 1200,870 font "Sans,12" noenhanced
@@ -3055,10 +3055,10 @@ set xrange [0:20]
 set ylabel "stress ratio η = q/p"
 unset logscale y
 set yrange [*:*]
-plot $d0 using 1:2 title "[1] 8.01 d_max, I 0.0001, e 0.729" with lines lw 1.5 lc rgb '#1f77b4', \
-  $d1 using 1:2 title "[5] 8.02 d_max, I 0.0001, e 0.737" with lines lw 1.5 lc rgb '#ff7f0e', \
-  $d2 using 1:2 title "[3] 8.04 d_max, I 0.0001, e 0.751" with lines lw 1.5 lc rgb '#2ca02c', \
-  $d3 using 1:2 title "[9] 14.9 d_max, I 0.0001, e 0.635" with lines lw 1.5 lc rgb '#d62728', \
-  $d4 using 1:2 title "[7] 14.9 d_max, I 0.0001, e 0.641" with lines lw 1.5 lc rgb '#9467bd', \
-  $d5 using 1:2 title "[8] 14.9 d_max, I 0.0001, e 0.642" with lines lw 1.5 lc rgb '#8c564b'
+plot $d0 using 1:2 title "[2] 8.01 d_max, I 0.0001, e 0.729" with lines lw 1.5 lc rgb '#1f77b4', \
+  $d1 using 1:2 title "[8] 8.02 d_max, I 0.0001, e 0.737" with lines lw 1.5 lc rgb '#ff7f0e', \
+  $d2 using 1:2 title "[5] 8.04 d_max, I 0.0001, e 0.751" with lines lw 1.5 lc rgb '#2ca02c', \
+  $d3 using 1:2 title "[14] 14.9 d_max, I 0.0001, e 0.635" with lines lw 1.5 lc rgb '#d62728', \
+  $d4 using 1:2 title "[10] 14.9 d_max, I 0.0001, e 0.641" with lines lw 1.5 lc rgb '#9467bd', \
+  $d5 using 1:2 title "[12] 14.9 d_max, I 0.0001, e 0.642" with lines lw 1.5 lc rgb '#8c564b'
 unset output
