@@ -5,6 +5,7 @@ add_library(triax_dem
   material.cpp
   measurements.cpp
   neighbour_search.cpp
+  share_plan.cpp
   system.cpp
 )
 target_include_directories(triax_dem PUBLIC ${CMAKE_SOURCE_DIR}/lib)

@@ -20,25 +20,16 @@ void ContactList::rebuild(std::vector<Pair> new_pairs, std::size_t particle_coun
   pair_ = std::move(new_pairs);
   shear_force = std::move(carried);
   const std::size_t m = pair_.size();
-  force_on_j.assign(m, Vec3::Zero());
-  torque_terms.assign(m, TorqueTerms{Vec3::Zero(), Vec3::Zero()});
   touching.resize(m);
-  for (std::size_t k = 0; k < m; ++k) touching[k] = shear_force[k] != Vec3::Zero();
+  for (std::size_t k = 0; k < m; ++k) touching[k] = shear_force[k] != Vec3::Zero() ? Touching::yes : Touching::no;
 
   first_as_i.assign(particle_count + 1, 0);
-  as_j_offset.assign(particle_count + 1, 0);
+  count_as_j.assign(particle_count, 0);
   for (const Pair& p : pair_) {
     ++first_as_i[p.i + 1];
-    ++as_j_offset[p.j + 1];
+    ++count_as_j[p.j];
   }
-  for (std::size_t p = 0; p < particle_count; ++p) {
-    first_as_i[p + 1] += first_as_i[p];
-    as_j_offset[p + 1] += as_j_offset[p];
-  }
-  // Appending in pair order leaves each particle's j-side list ascending in i.
-  as_j.resize(m);
-  std::vector<std::int64_t> fill(as_j_offset.begin(), as_j_offset.end() - 1);
-  for (std::size_t k = 0; k < m; ++k) as_j[fill[pair_[k].j]++] = static_cast<std::int64_t>(k);
+  for (std::size_t p = 0; p < particle_count; ++p) first_as_i[p + 1] += first_as_i[p];
 }
 
 void ContactList::set_normal_stiffness(const std::vector<double>& k, StiffnessReading reading) {
@@ -56,7 +47,7 @@ std::size_t ContactList::restore_history(const std::vector<Pair>& pairs,
     while (k < pair_.size() && key_less(pair_[k], pairs[s])) ++k;
     if (k < pair_.size() && pair_[k] == pairs[s]) {
       shear_force[k] = shear[s];
-      touching[k] = 1;
+      touching[k] = Touching::yes;
     } else
       ++missing;
   }

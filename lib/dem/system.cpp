@@ -74,7 +74,7 @@ System::System(const SystemState& s) : System(s.particles, s.walls, s.material, 
 SystemState System::state() const {
   SystemState s{particles_, walls_, material_, numerics_, {}, {}, time_, step_};
   for (std::size_t k = 0; k < contacts_.size(); ++k)
-    if (contacts_.touching[k] || contacts_.shear_force[k] != Vec3::Zero()) {
+    if (contacts_.touching[k] == Touching::yes || contacts_.shear_force[k] != Vec3::Zero()) {
       s.history_pairs.push_back(contacts_.pairs()[k]);
       s.history_shear_force.push_back(contacts_.shear_force[k]);
     }
@@ -191,115 +191,161 @@ void System::rebuild_neighbours() {
       if (gap < skin_) list.push_back(static_cast<std::int32_t>(p));
     }
   }
-  shares_.clear();  // the work per particle has changed
+  plan_ = SharePlan{};  // the work per particle has changed
   particle_travel_ = 0.0;
   wall_travel_ = 0.0;
   ++rebuilds_;
 }
 
-std::vector<std::int64_t> System::balanced_shares(int count) const {
-  // Work per particle p, in instructions measured with callgrind on a
-  // dense binary packing: evaluating the pairs it owns (it is their i),
-  // summing all its pairs, and integrating it. Share 0 also sums the walls.
-  constexpr std::int64_t kOwnPair = 130, kSumPair = 17, kParticle = 150, kWallCandidate = 30;
-  const auto n = static_cast<std::int64_t>(particles_.size());
-  const ContactList& c = contacts_;
-  const auto cost = [&](std::int64_t p) {
-    const std::int64_t own = c.first_as_i[p + 1] - c.first_as_i[p];
-    const std::int64_t below = c.as_j_offset[p + 1] - c.as_j_offset[p];
-    return kOwnPair * own + kSumPair * (own + below) + kParticle;
-  };
-  std::int64_t walls = 0;
-  for (const auto& list : wall_candidates_) walls += kWallCandidate * static_cast<std::int64_t>(list.size());
-  std::int64_t total = walls;
-  for (std::int64_t p = 0; p < n; ++p) total += cost(p);
-  std::vector<std::int64_t> share(static_cast<std::size_t>(count) + 1, n);
-  share[0] = 0;
-  std::int64_t done = walls;
-  int s = 1;
-  for (std::int64_t p = 0; p < n && s < count; ++p) {
-    done += cost(p);
-    while (s < count && done * count >= total * s) share[s++] = p + 1;
-  }
-  return share;
-}
+namespace {
 
-template <bool Frictionless>
-void System::evaluate_pair_forces(std::int64_t first, std::int64_t last) {
-  const Vec3* x = particles_.position.data();
-  const Vec3* v = particles_.velocity.data();
-  const Vec3* w = particles_.angular_velocity.data();
-  const double* r = particles_.radius.data();
-  const double mu = material_.friction;
-  const double dt = dt_;
-  const Pair* pairs = contacts_.pairs().data();
-  ContactList& c = contacts_;
-  // The frictional law runs on batches of touching pairs (contact_batch.hpp):
-  // the same bits as one pair at a time, several pairs per instruction.
-  ContactBatch batch;
-  const auto empty_batch = [&] {
-    evaluate_contact_batch(batch, mu, dt);
-    for (int l = 0; l < batch.count; ++l) {
-      const std::int64_t k = batch.pair[l];
-      c.shear_force[k] = Vec3(batch.fsx[l], batch.fsy[l], batch.fsz[l]);
-      c.force_on_j[k] = Vec3(batch.fx[l], batch.fy[l], batch.fz[l]);
-      c.torque_terms[k] = ContactList::TorqueTerms{Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]),
-                                                   Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l])};
-    }
-    batch.count = 0;
-  };
-  for (std::int64_t k = first; k < last; ++k) {
-    const std::int32_t i = pairs[k].i, j = pairs[k].j;
-    const Vec3 branch = x[j] - x[i];
+// Evaluates pairs one at a time or, with friction, in batches of touching
+// ones (contact_batch.hpp: the same bits, several pairs per instruction),
+// and hands each touching pair's load to `emit(k, i, j, force_on_j,
+// torque_term_i, torque_term_j)` in the order the pairs were visited. The
+// torque terms are lever (n x f_s), which the sums subtract from each
+// side's torque; without friction they are zero and not computed.
+template <bool Frictionless, class Emit>
+class PairEvaluator {
+ public:
+  // `batch` is the caller's, so that this object's fields stay in
+  // registers (a batch handed to the law escapes).
+  PairEvaluator(const ParticleSet& ps, ContactList& c, ContactBatch& batch, double friction, double dt, Emit emit)
+      : x_(ps.position.data()),
+        v_(ps.velocity.data()),
+        w_(ps.angular_velocity.data()),
+        r_(ps.radius.data()),
+        pairs_(c.pairs().data()),
+        kn_(c.normal_stiffness.data()),
+        shear_(c.shear_force.data()),
+        touching_(c.touching.data()),
+        batch_(batch),
+        mu_(friction),
+        dt_(dt),
+        emit_(emit) {
+    batch_.count = 0;
+  }
+
+  void visit(std::int64_t k, std::int32_t i, std::int32_t j) {
+    const Vec3 branch = x_[j] - x_[i];
     const double dist2 = branch.squaredNorm();
-    const double rsum = r[i] + r[j];
+    const double rsum = r_[i] + r_[j];
     if (dist2 >= rsum * rsum) {
       // Apart: the contact and its history end (nothing to clear if it
       // already had neither).
-      if (c.touching[k]) {
-        c.touching[k] = 0;
-        c.shear_force[k].setZero();
-        c.force_on_j[k].setZero();
-        c.torque_terms[k] = ContactList::TorqueTerms{Vec3::Zero(), Vec3::Zero()};
+      if (touching_[k] == Touching::yes) {
+        touching_[k] = Touching::no;
+        shear_[k].setZero();
       }
-      continue;
+      return;
     }
-    c.touching[k] = 1;
+    touching_[k] = Touching::yes;
     if constexpr (Frictionless) {
-      c.shear_force[k].setZero();
-      // The torque terms are left as they are: the frictionless gather
-      // does not read them, and a frictional step rewrites every touching
-      // pair's before its gather.
-      c.force_on_j[k] = frictionless_contact_force_on_j(branch, std::sqrt(dist2), r[i], r[j], c.normal_stiffness[k]);
+      shear_[k].setZero();
+      const Vec3 f = frictionless_contact_force_on_j(branch, std::sqrt(dist2), r_[i], r_[j], kn_[k]);
+      emit_(k, i, j, f, kZero, kZero);
     } else {
-      batch.add(k, branch, dist2, r[i], r[j], c.normal_stiffness[k], v[i], v[j], w[i], w[j], c.shear_force[k]);
-      if (batch.full()) empty_batch();
+      batch_.add(k, branch, dist2, r_[i], r_[j], kn_[k], v_[i], v_[j], w_[i], w_[j], shear_[k]);
+      if (batch_.full()) flush();
     }
   }
-  if constexpr (!Frictionless)
-    if (batch.count > 0) empty_batch();
+
+  // Evaluate what is waiting in the batch and hand it on.
+  void flush() {
+    if constexpr (!Frictionless) {
+      if (batch_.count == 0) return;
+      ContactBatch& b = batch_;
+      evaluate_contact_batch(b, mu_, dt_);
+      for (int l = 0; l < b.count; ++l) {
+        const std::int64_t k = b.pair[l];
+        shear_[k] = Vec3(b.fsx[l], b.fsy[l], b.fsz[l]);
+        emit_(k, pairs_[k].i, pairs_[k].j, Vec3(b.fx[l], b.fy[l], b.fz[l]), Vec3(b.tix[l], b.tiy[l], b.tiz[l]),
+              Vec3(b.tjx[l], b.tjy[l], b.tjz[l]));
+      }
+      b.count = 0;
+    }
+  }
+
+ private:
+  static inline const Vec3 kZero = Vec3::Zero();
+  const Vec3 *x_, *v_, *w_;
+  const double* r_;
+  const Pair* pairs_;
+  const double* kn_;
+  Vec3* shear_;
+  Touching* touching_;
+  ContactBatch& batch_;
+  double mu_, dt_;
+  Emit emit_;
+};
+
+}  // namespace
+
+template <bool Frictionless>
+void System::evaluate_boundary_pairs(int s) {
+  const std::int64_t first = plan_.first_boundary[s], last = plan_.first_boundary[s + 1];
+  const std::int64_t* boundary = plan_.boundary_pairs.data();
+  const Pair* pairs = contacts_.pairs().data();
+  std::int64_t slot = first;
+  ContactBatch batch;
+  PairEvaluator<Frictionless, BoundaryStore> evaluate(particles_, contacts_, batch, material_.friction, dt_,
+                                                      BoundaryStore{boundary, boundary_load_.data(), &slot});
+  for (std::int64_t e = first; e < last; ++e) evaluate.visit(boundary[e], pairs[boundary[e]].i, pairs[boundary[e]].j);
+  evaluate.flush();
 }
 
 template <bool Frictionless>
-void System::gather_forces(std::int64_t first, std::int64_t last) {
-  const ContactList& c = contacts_;
-  const Vec3* fj = c.force_on_j.data();
-  const ContactList::TorqueTerms* tt = c.torque_terms.data();
+void System::sum_pair_forces(int s) {
+  const std::int64_t first = plan_.first_particle[s], last = plan_.first_particle[s + 1];
+  Vec3* force = force_.data();
+  Vec3* torque = torque_.data();
   for (std::int64_t p = first; p < last; ++p) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    // Partners below p (p is the pair's j), then above (p is its i).
-    for (std::int64_t e = c.as_j_offset[p]; e < c.as_j_offset[p + 1]; ++e) {
-      const std::int64_t k = c.as_j[e];
-      f += fj[k];
-      if constexpr (!Frictionless) t -= tt[k].j;
-    }
-    for (std::int64_t k = c.first_as_i[p]; k < c.first_as_i[p + 1]; ++k) {
-      f -= fj[k];
-      if constexpr (!Frictionless) t -= tt[k].i;
-    }
-    force_[p] = f;
-    torque_[p] = t;
+    force[p].setZero();
+    torque[p].setZero();
   }
+  const ContactList& c = contacts_;
+  const std::int64_t* boundary = plan_.boundary_pairs.data();
+  const PairLoad* kept = boundary_load_.data();
+  // Partners below the share first (boundary pairs of earlier shares),
+  for (std::int64_t e = plan_.first_incoming[s]; e < plan_.first_incoming[s + 1]; ++e) {
+    const SharePlan::Incoming in = plan_.incoming[e];
+    if (c.touching[boundary[in.slot]] == Touching::no) continue;
+    force[in.particle] += kept[in.slot].force_on_j;
+    if constexpr (!Frictionless) torque[in.particle] -= kept[in.slot].torque_j;
+  }
+  // then every pair of the share's rows in order, each summed into both of
+  // its particles as soon as it is evaluated,
+  const auto sum_into_both = [force, torque](std::int64_t, std::int32_t i, std::int32_t j, const Vec3& f,
+                                             const Vec3& ti, const Vec3& tj) {
+    force[j] += f;
+    force[i] -= f;
+    if constexpr (!Frictionless) {
+      torque[i] -= ti;
+      torque[j] -= tj;
+    }
+  };
+  ContactBatch batch;
+  PairEvaluator<Frictionless, decltype(sum_into_both)> evaluate(particles_, contacts_, batch, material_.friction,
+                                                               dt_, sum_into_both);
+  // except the share's own boundary pairs, evaluated before the barrier:
+  // their kept result goes to i in its place. The pairs between two
+  // boundary pairs are one plain run.
+  const Pair* pairs = c.pairs().data();
+  std::int64_t k = c.first_as_i[first];
+  const std::int64_t end = c.first_as_i[last];
+  for (std::int64_t b = plan_.first_boundary[s];; ++b) {
+    const bool at_boundary = b < plan_.first_boundary[s + 1];
+    const std::int64_t run_end = at_boundary ? boundary[b] : end;
+    for (; k < run_end; ++k) evaluate.visit(k, pairs[k].i, pairs[k].j);
+    if (!at_boundary) break;
+    evaluate.flush();
+    if (c.touching[k] == Touching::yes) {
+      force[pairs[k].i] -= kept[b].force_on_j;
+      if constexpr (!Frictionless) torque[pairs[k].i] -= kept[b].torque_i;
+    }
+    ++k;
+  }
+  evaluate.flush();
 }
 
 void System::measure_wall_forces() {
@@ -374,27 +420,27 @@ template <bool Frictionless>
 void System::advance_particles() {
   const auto n = static_cast<std::int64_t>(particles_.size());
   const int threads = n >= parallel_minimum.load(std::memory_order_relaxed) ? omp_get_max_threads() : 1;
-  if (shares_.size() != static_cast<std::size_t>(threads) + 1) shares_ = balanced_shares(threads);
-  const std::int64_t* share = shares_.data();
-  const std::int64_t* first_pair = contacts_.first_as_i.data();
+  if (plan_.shares() != threads) {
+    std::int64_t wall_candidates = 0;
+    for (const auto& list : wall_candidates_) wall_candidates += static_cast<std::int64_t>(list.size());
+    plan_ = plan_shares(contacts_, n, wall_candidates, threads);
+    boundary_load_.resize(plan_.boundary_pairs.size());
+  }
+  const std::int64_t* share = plan_.first_particle.data();
   double max_speed2 = 0.0;
-  // One team per step and one barrier, between the pair forces and the
-  // sums. Each thread evaluates the pairs whose i is in its share of the
-  // particles, then sums, adds the walls to and moves that share: the
-  // pairs a particle sums were mostly written by its own thread, and the
-  // shares are balanced by measured work (balanced_shares). The wall
-  // totals are summed by thread 0 before the positions move. A smaller
-  // team than asked for takes every team-th share; nothing depends on the
-  // split.
+  // One team per step and one barrier (share_plan.hpp). Before it, each
+  // thread evaluates its shares' boundary pairs and thread 0 the walls'
+  // totals; after it, each thread sums the pairs of its shares, adds the
+  // walls and moves them. A smaller team than asked for takes every
+  // team-th share; nothing depends on the split.
 #pragma omp parallel num_threads(threads) reduction(max : max_speed2)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     if (t == 0) measure_wall_forces();
-    for (int s = t; s < threads; s += team)
-      evaluate_pair_forces<Frictionless>(first_pair[share[s]], first_pair[share[s + 1]]);
+    for (int s = t; s < threads; s += team) evaluate_boundary_pairs<Frictionless>(s);
 #pragma omp barrier
     for (int s = t; s < threads; s += team) {
-      gather_forces<Frictionless>(share[s], share[s + 1]);
+      sum_pair_forces<Frictionless>(s);
       apply_wall_forces(share[s], share[s + 1]);
       max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));
     }

@@ -12,6 +12,7 @@
 #include "dem/contact_list.hpp"
 #include "dem/material.hpp"
 #include "dem/particles.hpp"
+#include "dem/share_plan.hpp"
 #include "dem/walls.hpp"
 
 namespace triax::dem {
@@ -99,16 +100,16 @@ class System {
   // or particles.
   template <bool Frictionless>
   void advance_particles();
+  // Share s's boundary pairs, their results kept in boundary_load_.
   template <bool Frictionless>
-  void evaluate_pair_forces(std::int64_t first, std::int64_t last);
+  void evaluate_boundary_pairs(int s);
+  // Share s's force and torque sums: kept boundary results, then its pairs.
   template <bool Frictionless>
-  void gather_forces(std::int64_t first, std::int64_t last);
+  void sum_pair_forces(int s);
   void measure_wall_forces();  // the walls' totals and each candidate's force
   void apply_wall_forces(std::int64_t first, std::int64_t last);
   template <bool Frictionless>
   double integrate(std::int64_t first, std::int64_t last);  // returns max |v|^2
-  // Particle ranges [s[t], s[t+1]) of about equal work for `count` threads.
-  std::vector<std::int64_t> balanced_shares(int count) const;
   void update_servos();
   void move_walls();
 
@@ -122,7 +123,22 @@ class System {
   std::vector<Vec3> force_, torque_;
   std::vector<std::int32_t> wall_candidates_[kWallCount];  // ascending
   std::vector<double> wall_candidate_force_[kWallCount];   // N, by candidate, this step
-  std::vector<std::int64_t> shares_;  // balanced_shares, until the next rebuild
+  SharePlan plan_;  // until the next rebuild
+  // A boundary pair's load, kept from before the barrier to the sums.
+  struct PairLoad {
+    Vec3 force_on_j, torque_i, torque_j;  // the torque terms lever (n x f_s)
+  };
+  std::vector<PairLoad> boundary_load_;  // by slot of plan_.boundary_pairs
+  // The boundary pairs' emit: stores each load in its slot.
+  struct BoundaryStore {
+    const std::int64_t* pairs;
+    PairLoad* load;
+    std::int64_t* slot;
+    void operator()(std::int64_t k, std::int32_t, std::int32_t, const Vec3& f, const Vec3& ti, const Vec3& tj) const {
+      while (pairs[*slot] != k) ++*slot;
+      load[*slot] = PairLoad{f, ti, tj};
+    }
+  };
 
   double dt_ = 0.0, dt_critical_ = 0.0, skin_ = 0.0;
   double time_ = 0.0;

@@ -151,7 +151,7 @@ ThroughputResult timed(std::uint64_t steps, const std::function<void()>& run, co
 void measure_contacts(const dem::System& system, ThroughputResult& out) {
   const auto& c = system.contacts();
   std::size_t touching = 0;
-  for (auto t : c.touching) touching += t;
+  for (auto t : c.touching) touching += t == dem::Touching::yes;
   const double n = static_cast<double>(out.particles);
   out.contacts_per_particle = 2.0 * static_cast<double>(touching) / n;
   out.candidates_per_particle = static_cast<double>(c.size()) / n;

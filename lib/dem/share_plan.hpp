@@ -1,0 +1,53 @@
+#pragma once
+// How one step's work is cut between threads. The particles are cut into
+// shares of about equal work; a share's thread evaluates the pairs whose i
+// is in the share and sums each pair's force into both particles as soon as
+// it is computed, in pair order, which for every particle is its partners
+// in ascending order: the same sums, bit for bit, whatever the cut. A pair
+// whose j lies in a later share (a boundary pair) is evaluated before the
+// step's barrier and its result kept: the later share adds it to j first
+// (its partners below the share come before any of its own), and the
+// earlier share adds it to i in its place in the row.
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_list.hpp"
+
+namespace triax::dem {
+
+struct SharePlan {
+  // Share s holds particles [first_particle[s], first_particle[s + 1]).
+  std::vector<std::int64_t> first_particle;
+  // Boundary pairs, ascending; share s's are [first_boundary[s],
+  // first_boundary[s + 1]). A boundary pair's result is kept in the slot of
+  // its place in this list.
+  std::vector<std::int64_t> boundary_pairs;
+  std::vector<std::int64_t> first_boundary;
+  // The boundary pairs each share adds to its particles before anything
+  // else, by particle and then partner ascending; share s's are
+  // [first_incoming[s], first_incoming[s + 1]).
+  struct Incoming {
+    std::int32_t particle;
+    std::int32_t slot;  // into boundary_pairs
+  };
+  std::vector<Incoming> incoming;
+  std::vector<std::int64_t> first_incoming;
+
+  int shares() const { return static_cast<int>(first_particle.size()) - 1; }
+};
+
+// Work per particle, in instructions measured with callgrind on a dense
+// binary packing: evaluating the pairs it owns (it is their i), summing all
+// its pairs, and integrating it; and per wall candidate (share 0 sums the
+// walls).
+struct StepWork {
+  static constexpr std::int64_t own_pair = 130, summed_pair = 17, particle = 150, wall_candidate = 30;
+};
+
+// Cut `particle_count` particles into `count` shares of about equal work
+// (share 0 also carries `wall_candidates` candidates) and list the
+// boundary pairs.
+SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, std::int64_t wall_candidates,
+                      int count);
+
+}  // namespace triax::dem
