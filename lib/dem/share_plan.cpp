@@ -5,22 +5,31 @@
 namespace triax::dem {
 namespace {
 
-std::vector<std::int64_t> balanced_cut(const ContactList& c, std::int64_t n, std::int64_t wall_candidates,
-                                       int count) {
-  const auto cost = [&](std::int64_t p) {
-    const std::int64_t own = c.first_as_i[p + 1] - c.first_as_i[p];
-    return StepWork::own_pair * own + StepWork::summed_pair * (own + c.count_as_j[p]) + StepWork::particle;
-  };
-  const std::int64_t walls = StepWork::wall_candidate * wall_candidates;
-  std::int64_t total = walls;
-  for (std::int64_t p = 0; p < n; ++p) total += cost(p);
+std::int64_t particle_work(const ContactList& c, std::int64_t p) {
+  return StepWork::own_pair * (c.first_as_i[p + 1] - c.first_as_i[p]) + StepWork::particle;
+}
+
+// First particle of each share: share s ends where the work done reaches
+// its part of the total, speed[0] + ... + speed[s] over the sum of all.
+// The walls' work (before the barrier, with the boundary pairs) is counted
+// as the last share's.
+std::vector<std::int64_t> proportional_cut(const ContactList& c, std::int64_t n, std::int64_t wall_work,
+                                           const std::vector<double>& speed) {
+  const auto count = static_cast<int>(speed.size());
+  double total = static_cast<double>(wall_work), all_speed = 0.0;
+  for (std::int64_t p = 0; p < n; ++p) total += static_cast<double>(particle_work(c, p));
+  for (const double v : speed) all_speed += v;
   std::vector<std::int64_t> first(static_cast<std::size_t>(count) + 1, n);
   first[0] = 0;
-  std::int64_t done = walls;
-  int s = 1;
-  for (std::int64_t p = 0; p < n && s < count; ++p) {
-    done += cost(p);
-    while (s < count && done * count >= total * s) first[s++] = p + 1;
+  double done = 0.0, reach = 0.0;
+  int s = 0;
+  reach += speed[0];
+  for (std::int64_t p = 0; p < n && s + 1 < count; ++p) {
+    done += static_cast<double>(particle_work(c, p));
+    while (s + 1 < count && done >= total * reach / all_speed) {
+      first[++s] = p + 1;
+      reach += speed[s];
+    }
   }
   return first;
 }
@@ -28,9 +37,11 @@ std::vector<std::int64_t> balanced_cut(const ContactList& c, std::int64_t n, std
 }  // namespace
 
 SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, std::int64_t wall_candidates,
-                      int count) {
+                      const std::vector<double>& speed) {
+  const auto count = static_cast<int>(speed.size());
+  const std::int64_t wall_work = StepWork::wall_candidate * wall_candidates;
   SharePlan plan;
-  plan.first_particle = balanced_cut(contacts, particle_count, wall_candidates, count);
+  plan.first_particle = proportional_cut(contacts, particle_count, wall_work, speed);
   const std::vector<Pair>& pairs = contacts.pairs();
   const std::vector<std::int64_t>& first = plan.first_particle;
   // Share of a particle: the shares are few, so a walk beats a search.
@@ -60,6 +71,19 @@ SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, 
     while (e < plan.incoming.size() && share_of[plan.incoming[e].particle] == s) ++e;
   }
   plan.first_incoming[count] = static_cast<std::int64_t>(e);
+
+  // The early parts: equal work, the walls' totals with the last one.
+  const auto slots = static_cast<std::int64_t>(plan.boundary_pairs.size());
+  const std::int64_t early_work = StepWork::own_pair * slots + wall_work;
+  plan.first_early_slot.assign(static_cast<std::size_t>(count) + 1, slots);
+  for (int s = 0; s < count; ++s)
+    plan.first_early_slot[s] = std::min(slots, early_work * s / count / StepWork::own_pair);
+
+  plan.work.assign(static_cast<std::size_t>(count), 0);
+  for (int s = 0; s < count; ++s) {
+    for (std::int64_t p = first[s]; p < first[s + 1]; ++p) plan.work[s] += particle_work(contacts, p);
+    plan.work[s] -= StepWork::own_pair * (plan.first_boundary[s + 1] - plan.first_boundary[s]);
+  }
   return plan;
 }
 

@@ -32,22 +32,31 @@ struct SharePlan {
   };
   std::vector<Incoming> incoming;
   std::vector<std::int64_t> first_incoming;
+  // Before the barrier the boundary pairs are evaluated in parts of about
+  // equal work, the walls' totals counted with the last part: part s is
+  // slots [first_early_slot[s], first_early_slot[s + 1]) and is taken by
+  // share s's thread.
+  std::vector<std::int64_t> first_early_slot;
+  // Each share's work after the barrier in StepWork units (what its
+  // thread's speed is measured against).
+  std::vector<std::int64_t> work;
 
   int shares() const { return static_cast<int>(first_particle.size()) - 1; }
 };
 
 // Work per particle, in instructions measured with callgrind on a dense
-// binary packing: evaluating the pairs it owns (it is their i), summing all
-// its pairs, and integrating it; and per wall candidate (share 0 sums the
-// walls).
+// binary packing: evaluating the pairs it owns (it is their i) and summing
+// each into both particles, and integrating it; and per wall candidate
+// (the walls' totals are the last share's).
 struct StepWork {
-  static constexpr std::int64_t own_pair = 130, summed_pair = 17, particle = 150, wall_candidate = 30;
+  static constexpr std::int64_t own_pair = 164, particle = 150, wall_candidate = 30;
 };
 
-// Cut `particle_count` particles into `count` shares of about equal work
-// (share 0 also carries `wall_candidates` candidates) and list the
-// boundary pairs.
+// Cut `particle_count` particles into one share per entry of `speed`, each
+// with work in proportion to its entry (the measured speed of the thread
+// that takes it; the last share also carries the walls' `wall_candidates`),
+// and list the boundary pairs. Any cut gives the same sums.
 SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, std::int64_t wall_candidates,
-                      int count);
+                      const std::vector<double>& speed);
 
 }  // namespace triax::dem

@@ -191,7 +191,7 @@ void System::rebuild_neighbours() {
       if (gap < skin_) list.push_back(static_cast<std::int32_t>(p));
     }
   }
-  plan_ = SharePlan{};  // the work per particle has changed
+  plan_ = SharePlan{};  // the work per particle has changed (the threads' speeds stay)
   particle_travel_ = 0.0;
   wall_travel_ = 0.0;
   ++rebuilds_;
@@ -282,8 +282,7 @@ class PairEvaluator {
 }  // namespace
 
 template <bool Frictionless>
-void System::evaluate_boundary_pairs(int s) {
-  const std::int64_t first = plan_.first_boundary[s], last = plan_.first_boundary[s + 1];
+void System::evaluate_boundary_pairs(std::int64_t first, std::int64_t last) {
   const std::int64_t* boundary = plan_.boundary_pairs.data();
   const Pair* pairs = contacts_.pairs().data();
   std::int64_t slot = first;
@@ -416,37 +415,78 @@ double System::integrate(std::int64_t first, std::int64_t last) {
   return max_speed2;
 }
 
+void System::plan_shares_for(int threads) {
+  if (thread_speed_.size() != static_cast<std::size_t>(threads)) thread_speed_.assign(threads, 1.0);
+  std::int64_t wall_candidates = 0;
+  for (const auto& list : wall_candidates_) wall_candidates += static_cast<std::int64_t>(list.size());
+  plan_ = plan_shares(contacts_, static_cast<std::int64_t>(particles_.size()), wall_candidates, thread_speed_);
+  boundary_load_.resize(plan_.boundary_pairs.size());
+  clock_.assign(threads, ThreadClock{});
+  steps_since_balance_ = 0;
+}
+
+void System::rebalance_shares() {
+  // Each thread's speed is its share's work after the barrier over the time
+  // it took (the work before it is cut evenly and waited for); the shares
+  // are recut when those times differ by more than 5 %.
+  const int threads = plan_.shares();
+  double slowest = 0.0, fastest = INFINITY, mean_rate = 0.0;
+  std::vector<double> rate(threads);
+  for (int t = 0; t < threads; ++t) {
+    const double busy = clock_[t].busy;
+    if (!(busy > 0.0) || plan_.work[t] == 0) return plan_shares_for(threads);  // nothing to measure
+    rate[t] = static_cast<double>(plan_.work[t]) / busy;
+    mean_rate += rate[t] / threads;
+    slowest = std::max(slowest, busy);
+    fastest = std::min(fastest, busy);
+  }
+  if (slowest <= 1.05 * fastest) {
+    clock_.assign(threads, ThreadClock{});
+    steps_since_balance_ = 0;
+    return;
+  }
+  for (int t = 0; t < threads; ++t) thread_speed_[t] = rate[t] / mean_rate;
+  plan_shares_for(threads);
+}
+
 template <bool Frictionless>
 void System::advance_particles() {
+  // Measured busy time over this many steps recuts the shares.
+  constexpr int kBalanceWindow = 64;
   const auto n = static_cast<std::int64_t>(particles_.size());
   const int threads = n >= parallel_minimum.load(std::memory_order_relaxed) ? omp_get_max_threads() : 1;
-  if (plan_.shares() != threads) {
-    std::int64_t wall_candidates = 0;
-    for (const auto& list : wall_candidates_) wall_candidates += static_cast<std::int64_t>(list.size());
-    plan_ = plan_shares(contacts_, n, wall_candidates, threads);
-    boundary_load_.resize(plan_.boundary_pairs.size());
-  }
+  if (plan_.shares() != threads) plan_shares_for(threads);
   const std::int64_t* share = plan_.first_particle.data();
   double max_speed2 = 0.0;
-  // One team per step and one barrier (share_plan.hpp). Before it, each
-  // thread evaluates its shares' boundary pairs and thread 0 the walls'
-  // totals; after it, each thread sums the pairs of its shares, adds the
-  // walls and moves them. A smaller team than asked for takes every
-  // team-th share; nothing depends on the split.
+  bool whole_team = true;
+  // One team per step and one barrier (share_plan.hpp). Before it, the
+  // threads evaluate the boundary pairs in parts of equal work, the last
+  // also the walls' totals; after it, each thread sums the pairs of its
+  // share, adds the walls and moves it. A smaller team than asked for takes
+  // every team-th share; nothing depends on the split.
 #pragma omp parallel num_threads(threads) reduction(max : max_speed2)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    if (t == 0) measure_wall_forces();
-    for (int s = t; s < threads; s += team) evaluate_boundary_pairs<Frictionless>(s);
+    if (t == (threads - 1) % team) measure_wall_forces();
+    for (int s = t; s < threads; s += team)
+      evaluate_boundary_pairs<Frictionless>(plan_.first_early_slot[s], plan_.first_early_slot[s + 1]);
 #pragma omp barrier
+    const double resumes = threads > 1 ? omp_get_wtime() : 0.0;
     for (int s = t; s < threads; s += team) {
       sum_pair_forces<Frictionless>(s);
       apply_wall_forces(share[s], share[s + 1]);
       max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));
     }
+    if (team != threads) {
+#pragma omp atomic write
+      whole_team = false;
+    } else if (threads > 1) {
+      clock_[t].busy += omp_get_wtime() - resumes;
+    }
   }
   max_speed_ = std::sqrt(max_speed2);
   particle_travel_ += max_speed_ * dt_;
+  if (threads > 1 && whole_team && ++steps_since_balance_ == kBalanceWindow) rebalance_shares();
 }
 
 void System::update_servos() {

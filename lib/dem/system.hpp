@@ -100,9 +100,10 @@ class System {
   // or particles.
   template <bool Frictionless>
   void advance_particles();
-  // Share s's boundary pairs, their results kept in boundary_load_.
+  // Boundary pairs [first_slot, last_slot) of plan_, their results kept in
+  // boundary_load_.
   template <bool Frictionless>
-  void evaluate_boundary_pairs(int s);
+  void evaluate_boundary_pairs(std::int64_t first_slot, std::int64_t last_slot);
   // Share s's force and torque sums: kept boundary results, then its pairs.
   template <bool Frictionless>
   void sum_pair_forces(int s);
@@ -123,7 +124,18 @@ class System {
   std::vector<Vec3> force_, torque_;
   std::vector<std::int32_t> wall_candidates_[kWallCount];  // ascending
   std::vector<double> wall_candidate_force_[kWallCount];   // N, by candidate, this step
-  SharePlan plan_;  // until the next rebuild
+  SharePlan plan_;  // until the next rebuild or rebalance
+  // Shares are cut in proportion to each thread's measured speed: the cores
+  // of a machine need not be equal (on a 2-core VM here one stepped 27 %
+  // slower than the other). The cut changes no result.
+  void plan_shares_for(int threads);
+  void rebalance_shares();
+  std::vector<double> thread_speed_;  // relative; 1 until measured
+  struct alignas(64) ThreadClock {
+    double busy = 0.0;  // s after the barrier, since the plan or the last rebalance
+  };
+  std::vector<ThreadClock> clock_;
+  int steps_since_balance_ = 0;
   // A boundary pair's load, kept from before the barrier to the sums.
   struct PairLoad {
     Vec3 force_on_j, torque_i, torque_j;  // the torque terms lever (n x f_s)
