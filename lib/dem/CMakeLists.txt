@@ -4,6 +4,7 @@ add_library(triax_dem
   contact_list.cpp
   material.cpp
   measurements.cpp
+  integration.cpp
   neighbour_search.cpp
   share_plan.cpp
   system.cpp

@@ -10,6 +10,7 @@
 
 #include "core/input_error.hpp"
 #include "dem/contact_batch.hpp"
+#include "dem/integration.hpp"
 #include "dem/linear_contact.hpp"
 
 namespace triax::dem {
@@ -26,12 +27,6 @@ std::atomic<std::int64_t> parallel_minimum{4096};
 // A wall candidate's stored force where it does not touch (a touching
 // one's is >= 0).
 constexpr double kNotTouching = -1.0;
-
-double sign(double v) { return (v > 0.0) - (v < 0.0); }
-
-// Local (non-viscous) damping of one degree of freedom: F + F_d with
-// F_d = -alpha |F| sign(v) (PHYSICS.md).
-double damped(double f, double v, double alpha) { return f - alpha * std::abs(f) * sign(v); }
 
 [[noreturn]] void refuse(const std::string& what) { throw InputError(what); }
 
@@ -150,6 +145,13 @@ void System::derive_particle_properties() {
                                 ball_wall_stiffness(reading, k0 * r_min, material_.wall_stiffness));
   dt_critical_ = std::sqrt(m_min / k_max);
   dt_ = numerics_.timestep_safety * dt_critical_;
+  translation_scale_.resize(3 * n);
+  rotation_scale_.resize(3 * n);
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t d = 0; d < 3; ++d) {
+      translation_scale_[3 * p + d] = inv_mass_[p] * dt_;
+      rotation_scale_[3 * p + d] = inv_inertia_[p] * dt_;
+    }
   skin_ = numerics_.neighbour_skin * r_min;
 }
 
@@ -391,28 +393,14 @@ void System::apply_wall_forces(std::int64_t first, std::int64_t last) {
 
 template <bool Frictionless>
 double System::integrate(std::int64_t first, std::int64_t last) {
-  const double alpha = material_.damping;
-  const double dt = dt_;
-  Vec3* x = particles_.position.data();
-  Vec3* v = particles_.velocity.data();
-  Vec3* w = particles_.angular_velocity.data();
-  double max_speed2 = 0.0;
-  for (std::int64_t p = first; p < last; ++p) {
-    const double im = inv_mass_[p] * dt, ii = inv_inertia_[p] * dt;
-    // Component by component in plain doubles: an Eigen vector built here
-    // went through the stack, stored as scalars and loaded whole, and the
-    // load waited on the stores (perf: a third of this loop).
-    const double vx = v[p][0] + damped(force_[p][0], v[p][0], alpha) * im;
-    const double vy = v[p][1] + damped(force_[p][1], v[p][1], alpha) * im;
-    const double vz = v[p][2] + damped(force_[p][2], v[p][2], alpha) * im;
-    // Without friction the torque is zero and leaves the spin as it is.
-    if constexpr (!Frictionless)
-      for (int d = 0; d < 3; ++d) w[p][d] += damped(torque_[p][d], w[p][d], alpha) * ii;
-    v[p][0] = vx, v[p][1] = vy, v[p][2] = vz;
-    x[p][0] += vx * dt, x[p][1] += vy * dt, x[p][2] += vz * dt;
-    max_speed2 = std::max(max_speed2, vx * vx + vy * vy + vz * vz);
-  }
-  return max_speed2;
+  // Component by component over flat arrays (integration.hpp).
+  damped_update(particles_.velocity.data()->data(), particles_.position.data()->data(), force_.data()->data(),
+                translation_scale_.data(), material_.damping, dt_, 3 * first, 3 * last);
+  // Without friction the torque is zero and leaves the spin as it is.
+  if constexpr (!Frictionless)
+    damped_update(particles_.angular_velocity.data()->data(), nullptr, torque_.data()->data(),
+                  rotation_scale_.data(), material_.damping, dt_, 3 * first, 3 * last);
+  return max_squared_speed(particles_.velocity.data()->data(), first, last);
 }
 
 void System::plan_shares_for(int threads) {

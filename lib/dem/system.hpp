@@ -121,6 +121,8 @@ class System {
   ContactList contacts_;
 
   std::vector<double> inv_mass_, inv_inertia_, stiffness_;
+  // 1/m dt and 1/I dt per component (3 per particle), for integration.hpp.
+  std::vector<double> translation_scale_, rotation_scale_;
   std::vector<Vec3> force_, torque_;
   std::vector<std::int32_t> wall_candidates_[kWallCount];  // ascending
   std::vector<double> wall_candidate_force_[kWallCount];   // N, by candidate, this step
