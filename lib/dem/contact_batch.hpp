@@ -23,6 +23,10 @@ struct ContactBatch {
   double vix[kCapacity], viy[kCapacity], viz[kCapacity], vjx[kCapacity], vjy[kCapacity], vjz[kCapacity];
   double wix[kCapacity], wiy[kCapacity], wiz[kCapacity], wjx[kCapacity], wjy[kCapacity], wjz[kCapacity];
   double fsx[kCapacity], fsy[kCapacity], fsz[kCapacity];
+  // The law's trial (linear_contact_trial) between its two halves: the
+  // trial tangential force is kept in fs.
+  double nx[kCapacity], ny[kCapacity], nz[kCapacity], fn[kCapacity], limit[kCapacity], fs_norm2[kCapacity];
+  double lever_i[kCapacity], lever_j[kCapacity];
   // What it writes besides the history.
   double fx[kCapacity], fy[kCapacity], fz[kCapacity];
   double tix[kCapacity], tiy[kCapacity], tiz[kCapacity];  // lever_i (n x f_s)

@@ -75,20 +75,32 @@ struct ContactOutput {
   double lever_i, lever_j;  // distance from each centre to the contact point, m
 };
 
+// The law before the Coulomb limit: the elastic trial of the tangential
+// force, and what the limit and the outputs need. The law is this and then
+// coulomb_limited (linear_contact_law), split so that a batch in which no
+// contact slides can skip the limit's root and division.
+struct ContactTrial {
+  double fx, fy, fz;        // the trial tangential force on j, N
+  double nx, ny, nz;        // unit normal, i to j
+  double fn, limit;         // normal force and Coulomb limit mu fn, N
+  double fs_norm2;          // |trial|^2, N^2
+  double lever_i, lever_j;  // distance from each centre to the contact point, m
+};
+
 // The law itself, written out per component. Every operation is the one
 // the Eigen expressions of the law made (dot products left to right,
 // Eigen's cross product), and the branches are selections, so a vector
 // lane computes exactly what a scalar call does: the batched step and the
 // scalar law give the same bits. The contact point sits in the middle of
 // the overlap (PFC).
-[[gnu::always_inline]] inline ContactOutput linear_contact_law(const ContactInput& c) {
+[[gnu::always_inline]] inline ContactTrial linear_contact_trial(const ContactInput& c) {
   const double inv = 1.0 / c.distance;
   const double nx = c.bx * inv, ny = c.by * inv, nz = c.bz * inv;
   const double overlap = c.ri + c.rj - c.distance;
-  ContactOutput out;
+  ContactTrial out;
+  out.nx = nx, out.ny = ny, out.nz = nz;
   out.lever_i = c.ri - 0.5 * overlap;
   out.lever_j = c.rj - 0.5 * overlap;
-
   // Carry the stored force into the current tangent plane: the projection
   // is the tilt of the normal to first order, the twist term the pair's
   // mean spin about the normal; the rescale keeps a rigid rotation exactly
@@ -131,23 +143,44 @@ struct ContactOutput {
   const double fn = normal_force(c.kn, overlap);
   const double limit = c.friction * fn;
   const double fs_norm2 = fx * fx + fy * fy + fz * fz;
-  const bool slides = fs_norm2 > limit * limit;
-  const double cap = limit / std::sqrt(fs_norm2);  // used only when it slides
-  const double capped_x = fx * cap, capped_y = fy * cap, capped_z = fz * cap;
-  fx = slides ? capped_x : fx;
-  fy = slides ? capped_y : fy;
-  fz = slides ? capped_z : fz;
+  out.fx = fx, out.fy = fy, out.fz = fz;
+  out.fn = fn, out.limit = limit, out.fs_norm2 = fs_norm2;
+  return out;
+}
 
+// Whether the trial exceeds the Coulomb limit.
+[[gnu::always_inline]] inline bool slides(const ContactTrial& t) { return t.fs_norm2 > t.limit * t.limit; }
+
+// The rest of the law: the trial capped at the limit where it slides (when
+// MaySlide; without, the trial must not slide), and the outputs.
+template <bool MaySlide = true>
+[[gnu::always_inline]] inline ContactOutput coulomb_limited(const ContactTrial& t) {
+  double fx = t.fx, fy = t.fy, fz = t.fz;
+  if constexpr (MaySlide) {
+    const bool slide = slides(t);
+    const double cap = t.limit / std::sqrt(t.fs_norm2);  // used only when it slides
+    const double capped_x = fx * cap, capped_y = fy * cap, capped_z = fz * cap;
+    fx = slide ? capped_x : fx;
+    fy = slide ? capped_y : fy;
+    fz = slide ? capped_z : fz;
+  }
+  ContactOutput out;
+  out.lever_i = t.lever_i;
+  out.lever_j = t.lever_j;
   out.fsx = fx;
   out.fsy = fy;
   out.fsz = fz;
-  out.fx = fn * nx + fx;
-  out.fy = fn * ny + fy;
-  out.fz = fn * nz + fz;
-  out.cx = ny * fz - nz * fy;
-  out.cy = nz * fx - nx * fz;
-  out.cz = nx * fy - ny * fx;
+  out.fx = t.fn * t.nx + fx;
+  out.fy = t.fn * t.ny + fy;
+  out.fz = t.fn * t.nz + fz;
+  out.cx = t.ny * fz - t.nz * fy;
+  out.cy = t.nz * fx - t.nx * fz;
+  out.cz = t.nx * fy - t.ny * fx;
   return out;
+}
+
+[[gnu::always_inline]] inline ContactOutput linear_contact_law(const ContactInput& c) {
+  return coulomb_limited(linear_contact_trial(c));
 }
 
 // The law on one contact in vector form: the tests' reference (the step
