@@ -12,7 +12,7 @@
 namespace triax::dem {
 
 struct ContactBatch {
-  static constexpr int kCapacity = 16;
+  static constexpr int kCapacity = 32;
   int count = 0;
   std::int64_t pair[kCapacity];  // the contact list's index of each lane
   // What the law reads (linear_contact_law's ContactInput, one array per

@@ -19,7 +19,7 @@ enum class Touching : bool { no = false, yes = true };
 class ContactList {
  public:
   // Replace the candidates by new_pairs (sorted by (i, j)), keeping the
-  // shear force of every pair present in both; rebuilds the gather index.
+  // shear force of every pair present in both; rebuilds the row index.
   void rebuild(std::vector<Pair> new_pairs, std::size_t particle_count);
 
   // Seed histories (a restart): every given pair must be a candidate.

@@ -192,6 +192,8 @@ void System::rebuild_neighbours() {
       const double gap = -wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
       if (gap < skin_) list.push_back(static_cast<std::int32_t>(p));
     }
+    wall_candidate_stiffness_[w].resize(list.size());
+    for (std::size_t c = 0; c < list.size(); ++c) wall_candidate_stiffness_[w][c] = wall_contact_stiffness(list[c]);
   }
   plan_ = SharePlan{};  // the work per particle has changed (the threads' speeds stay)
   particle_travel_ = 0.0;
@@ -357,6 +359,7 @@ void System::measure_wall_forces() {
     double total = 0.0, k_total = 0.0;
     int count = 0;
     const std::vector<std::int32_t>& list = wall_candidates_[w];
+    const std::vector<double>& stiffness = wall_candidate_stiffness_[w];
     std::vector<double>& forces = wall_candidate_force_[w];
     forces.resize(list.size());
     for (std::size_t c = 0; c < list.size(); ++c) {
@@ -364,7 +367,7 @@ void System::measure_wall_forces() {
       const double overlap = wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
       forces[c] = kNotTouching;
       if (overlap <= 0.0) continue;
-      const double kn = wall_contact_stiffness(p);
+      const double kn = stiffness[c];
       forces[c] = normal_force(kn, overlap);
       total += forces[c];
       k_total += kn;

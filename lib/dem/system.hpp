@@ -1,9 +1,10 @@
 #pragma once
 // The engine's one public object: spheres between six walls, stepped with
 // central differences. One step is
-//   refresh candidates (when the skin is used up) -> pair forces (one writer
-//   per pair) -> per-particle sums in a fixed order -> wall forces -> local
-//   damping and integration -> servo -> walls move,
+//   refresh candidates (when the skin is used up) -> pair forces, each
+//   summed into both its particles in pair order (every particle's partners
+//   ascending) -> wall forces -> local damping and integration -> servo ->
+//   walls move,
 // and gives the same bits for any thread count. Protocols drive it; it
 // knows nothing of files.
 #include <cstdint>
@@ -126,6 +127,7 @@ class System {
   std::vector<Vec3> force_, torque_;
   std::vector<std::int32_t> wall_candidates_[kWallCount];  // ascending
   std::vector<double> wall_candidate_force_[kWallCount];   // N, by candidate, this step
+  std::vector<double> wall_candidate_stiffness_[kWallCount];  // N/m, by candidate (wall_contact_stiffness)
   SharePlan plan_;  // until the next rebuild or rebalance
   // Shares are cut in proportion to each thread's measured speed: the cores
   // of a machine need not be equal (on a 2-core VM here one stepped 27 %
