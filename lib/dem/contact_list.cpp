@@ -24,11 +24,7 @@ void ContactList::rebuild(std::vector<Pair> new_pairs, std::size_t particle_coun
   for (std::size_t k = 0; k < m; ++k) touching[k] = shear_force[k] != Vec3::Zero() ? Touching::yes : Touching::no;
 
   first_as_i.assign(particle_count + 1, 0);
-  count_as_j.assign(particle_count, 0);
-  for (const Pair& p : pair_) {
-    ++first_as_i[p.i + 1];
-    ++count_as_j[p.j];
-  }
+  for (const Pair& p : pair_) ++first_as_i[p.i + 1];
   for (std::size_t p = 0; p < particle_count; ++p) first_as_i[p + 1] += first_as_i[p];
 }
 

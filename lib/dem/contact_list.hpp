@@ -41,10 +41,8 @@ class ContactList {
   std::vector<double> normal_stiffness;  // kn = ball_ball_stiffness(k_i, k_j), fixed per pair
 
   // Pairs are sorted by (i, j), so the pairs in which p is the i side are
-  // one contiguous run, first_as_i[p] .. first_as_i[p+1]; count_as_j[p]
-  // counts those in which it is the j side (the work of summing them).
+  // one contiguous run, first_as_i[p] .. first_as_i[p+1].
   std::vector<std::int64_t> first_as_i;
-  std::vector<std::int32_t> count_as_j;
 
   // Fills normal_stiffness from per-particle stiffnesses (after rebuild).
   void set_normal_stiffness(const std::vector<double>& particle_stiffness, StiffnessReading reading);
