@@ -1,6 +1,6 @@
 #pragma once
 // Touching contacts side by side, so that the contact law runs on a vector
-// of them at once (AVX2 where the processor has it, plain SSE2 where not):
+// of them at once (AVX-512 or AVX2 where the processor has it, plain SSE2 where not):
 // the step's frictional pair loop gathers its touching pairs into a batch
 // and evaluates the batch when it is full. Every lane computes the scalar
 // law's arithmetic (linear_contact_law), so a batched step gives the same

@@ -5,9 +5,9 @@
 
 namespace triax::dem {
 
-// Two builds, chosen when the program loads, as contact_batch.cpp's; no
+// Three builds, chosen when the program loads, as contact_batch.cpp's; no
 // contraction or reordering (-ffp-contract=off, no fast-math).
-[[gnu::target_clones("avx2", "default")]] void damped_update(double* v, double* x, const double* f,
+[[gnu::target_clones("avx512f", "avx2", "default")]] void damped_update(double* v, double* x, const double* f,
                                                             const double* scale, double alpha, double dt,
                                                             std::int64_t first, std::int64_t last) {
   // In blocks that stay in the first-level cache between the two loops.
@@ -24,7 +24,7 @@ namespace triax::dem {
   }
 }
 
-[[gnu::target_clones("avx2", "default")]] double max_squared_speed(const double* v, std::int64_t first,
+[[gnu::target_clones("avx512f", "avx2", "default")]] double max_squared_speed(const double* v, std::int64_t first,
                                                                   std::int64_t last) {
   double fastest = 0.0;
   for (std::int64_t p = first; p < last; ++p) {

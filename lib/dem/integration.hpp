@@ -1,7 +1,7 @@
 #pragma once
 // Local damping and the central-difference update, on flat arrays of
 // components (3 per particle, as std::vector<Vec3> lays them out), so that
-// the loops run several components per instruction (AVX2 where the
+// the loops run several components per instruction (AVX-512 or AVX2 where the
 // processor has it); each component gets the arithmetic the step always
 // did, so the bits are the same on any processor.
 #include <cstdint>
