@@ -5,6 +5,7 @@ add_library(triax_dem
   material.cpp
   measurements.cpp
   integration.cpp
+  space_order.cpp
   neighbour_search.cpp
   share_plan.cpp
   system.cpp

@@ -3,6 +3,7 @@
 // by particle. Only the state that a restart needs lives here; mass,
 // inertia and stiffness are derived from radius and material by System.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "dem/types.hpp"
@@ -15,11 +16,17 @@ struct ParticleSet {
   std::vector<Vec3> angular_velocity;  // rad/s (at the half step)
   std::vector<double> radius;          // m
   std::vector<Fraction> fraction;
+  // Who each particle is, whatever its index: the index it had when the
+  // specimen was made (a packed specimen's first state) or its row in an
+  // imported file. System renumbers particles for speed (space_order.hpp);
+  // the id goes with the particle, so a user's numbering survives.
+  std::vector<std::int64_t> id;
 
   std::size_t size() const { return radius.size(); }
 
-  // Append a particle at rest.
+  // Append a particle at rest, its id its index.
   void add(const Vec3& x, double r, Fraction f) {
+    id.push_back(static_cast<std::int64_t>(radius.size()));
     position.push_back(x);
     velocity.push_back(Vec3::Zero());
     angular_velocity.push_back(Vec3::Zero());

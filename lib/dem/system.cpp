@@ -6,12 +6,14 @@
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <sstream>
 
 #include "core/input_error.hpp"
 #include "dem/contact_batch.hpp"
 #include "dem/integration.hpp"
 #include "dem/linear_contact.hpp"
+#include "dem/space_order.hpp"
 
 namespace triax::dem {
 namespace {
@@ -37,6 +39,12 @@ void set_parallel_minimum_particles(std::int64_t particles) { parallel_minimum.s
 
 System::System(ParticleSet particles, Walls walls, const Material& material, const Numerics& numerics)
     : particles_(std::move(particles)), walls_(walls), material_(material), numerics_(numerics) {
+  // Particles made without ids (a state written before ids existed) are
+  // who their index says.
+  if (particles_.id.empty()) {
+    particles_.id.resize(particles_.size());
+    std::iota(particles_.id.begin(), particles_.id.end(), std::int64_t{0});
+  }
   validate(material_);
   validate(numerics_);
   validate_geometry();
@@ -82,6 +90,12 @@ void System::validate_geometry() const {
       particles_.angular_velocity.size() != n || particles_.fraction.size() != n)
     refuse("particles: position, velocity, angular velocity, radius and fraction must have one entry per particle");
   if (n >= static_cast<std::size_t>(INT32_MAX)) refuse("particles: at most 2^31 - 2 particles");
+  if (particles_.id.size() != n) refuse("particles: id must have one entry per particle");
+  std::vector<std::int64_t> ids = particles_.id;
+  std::sort(ids.begin(), ids.end());
+  if (n > 0 && ids.front() < 0) refuse("particles: id = " + std::to_string(ids.front()) + " is outside the allowed range [0, 2^63)");
+  const auto twice = std::adjacent_find(ids.begin(), ids.end());
+  if (twice != ids.end()) refuse("particles: id " + std::to_string(*twice) + " is given to two particles; ids must be unique");
   for (int a = 0; a < 3; ++a)
     if (!(walls_.length(a) > 0) || !std::isfinite(walls_.length(a)))
       refuse("walls: the box length along axis " + std::to_string(a) + " must be in (0, inf)");
@@ -507,8 +521,31 @@ void System::move_walls() {
   wall_travel_ += fastest * dt_;
 }
 
+void System::renumber_if_decayed() {
+  // After the skin test: the candidates hold every overlapping pair.
+  double r_max = 0.0;
+  for (const double r : particles_.radius) r_max = std::max(r_max, r);
+  const std::vector<std::size_t> order = spatial_order(particles_, 2 * r_max, /*ties_by_position=*/true);
+  const double now = overlapping_pair_gap(particles_, contacts_.pairs());
+  const double fresh = overlapping_pair_gap(particles_, contacts_.pairs(), order);
+  if (now > kDecayedGapRatio * fresh) renumber(order);
+}
+
+void System::renumber(const std::vector<std::size_t>& order) {
+  // The state renumbered, stepped on as a restart would be: the same bits
+  // as a run resumed from it. What is not state carries over.
+  std::vector<double> thread_speed = std::move(thread_speed_);
+  const std::uint64_t rebuilds = rebuilds_, renumberings = renumberings_;
+  *this = System(reordered(state(), order));
+  thread_speed_ = std::move(thread_speed);
+  rebuilds_ = rebuilds + 1;
+  renumberings_ = renumberings + 1;
+}
+
 void System::step() {
   if (skin_used_up()) rebuild_neighbours();
+  if (step_ > 0 && step_ % kRenumberCheckSteps == 0 && particles_.size() >= kRenumberMinimumParticles)
+    renumber_if_decayed();
   if (material_.friction == 0.0)
     advance_particles<true>();
   else

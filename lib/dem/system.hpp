@@ -50,6 +50,23 @@ class ScopedParallelMinimum {
   std::int64_t saved_;
 };
 
+// Renumbering. Particles move, and in a long run the order they were
+// numbered in (along a Z-order curve, space_order.hpp) decays: neighbours
+// get distant indices, their data leave the cache and more pairs cross a
+// thread's share (measured on 20k binary spheres, orders made from
+// positions off by 0.5, 1 and 2 d_max: one thread 3 %, 7 % and 10 %
+// slower, two threads 12 %, 30 % and 50 %). So every kRenumberCheckSteps
+// steps a System of at least kRenumberMinimumParticles compares the index
+// distance of its overlapping pairs (overlapping_pair_gap) with what a
+// fresh curve order would give, and renumbers along that order when the
+// present one is more than kDecayedGapRatio times worse. The test and the
+// new order are functions of the state alone, so 1 and N threads, and a
+// run resumed from any state, renumber at the same steps to the same
+// order. Ids go with the particles (ParticleSet::id).
+inline constexpr std::uint64_t kRenumberCheckSteps = 1000;
+inline constexpr std::size_t kRenumberMinimumParticles = 4096;
+inline constexpr double kDecayedGapRatio = 1.5;
+
 class System {
  public:
   // Validates everything (InputError naming the quantity and range).
@@ -79,6 +96,7 @@ class System {
   double time() const { return time_; }
   std::uint64_t step_count() const { return step_; }
   std::uint64_t neighbour_rebuilds() const { return rebuilds_; }
+  std::uint64_t renumberings() const { return renumberings_; }
 
   // Results of the last force evaluation, per particle (before damping).
   const std::vector<Vec3>& force() const { return force_; }
@@ -94,6 +112,9 @@ class System {
   void derive_particle_properties();
   bool skin_used_up() const;
   void rebuild_neighbours();
+  // Renumbering (above): the test, and the renumbering itself.
+  void renumber_if_decayed();
+  void renumber(const std::vector<std::size_t>& order);
   // At friction 0 the tangential law, the torques and the spins drop out
   // (the same bits, a fraction of the work).
   // Pair forces, then each particle's sums, wall forces and motion, in
@@ -158,7 +179,7 @@ class System {
 
   double dt_ = 0.0, dt_critical_ = 0.0, skin_ = 0.0;
   double time_ = 0.0;
-  std::uint64_t step_ = 0, rebuilds_ = 0;
+  std::uint64_t step_ = 0, rebuilds_ = 0, renumberings_ = 0;
   // Upper bounds on how far particles and walls moved since the last rebuild.
   double particle_travel_ = 0.0, wall_travel_ = 0.0;
   double max_speed_ = 0.0;

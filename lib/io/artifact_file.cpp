@@ -143,6 +143,14 @@ void ArtifactWriter::write_int32s(const std::string& path, const std::vector<std
                 });
 }
 
+void ArtifactWriter::write_int64s(const std::string& path, const std::vector<std::uint64_t>& dims,
+                                  const std::vector<std::int64_t>& data, const std::string& units) {
+  write_dataset(path_, file(), path, dims, data,
+                [&](hid_t g, const std::string& n, const auto& shape, const std::int64_t* d) {
+                  hdf5::write_int64s(g, n, shape, d, units);
+                });
+}
+
 void ArtifactWriter::write_uint8s(const std::string& path, const std::vector<std::uint64_t>& dims,
                                   const std::vector<std::uint8_t>& data, const std::string& units) {
   write_dataset(path_, file(), path, dims, data,

@@ -51,6 +51,8 @@ class ArtifactWriter {
                      const std::vector<double>& data, const std::string& units);
   void write_int32s(const std::string& path, const std::vector<std::uint64_t>& dims,
                     const std::vector<std::int32_t>& data, const std::string& units);
+  void write_int64s(const std::string& path, const std::vector<std::uint64_t>& dims,
+                    const std::vector<std::int64_t>& data, const std::string& units);
   void write_uint8s(const std::string& path, const std::vector<std::uint64_t>& dims,
                     const std::vector<std::uint8_t>& data, const std::string& units);
   // An empty group (e.g. one to hang attributes on), parents included.

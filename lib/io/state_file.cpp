@@ -1,6 +1,7 @@
 #include "io/state_file.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <array>
 #include <optional>
 #include <type_traits>
@@ -36,7 +37,8 @@ void check_writable(const std::string& path, const dem::SystemState& s) {
   };
   const dem::ParticleSet& p = s.particles;
   const std::size_t n = p.size();
-  if (p.position.size() != n || p.velocity.size() != n || p.angular_velocity.size() != n || p.fraction.size() != n)
+  if (p.position.size() != n || p.velocity.size() != n || p.angular_velocity.size() != n || p.fraction.size() != n ||
+      p.id.size() != n)
     refuse("particle arrays differ in length");
   if (s.history_pairs.size() != s.history_shear_force.size()) refuse("pair and shear force counts differ");
   for (std::size_t k = 0; k < s.history_pairs.size(); ++k) {
@@ -70,6 +72,7 @@ void write_state(ArtifactWriter& writer, const std::string& group, const dem::Sy
       std::transform(p.fraction.begin(), p.fraction.end(), fraction.begin(),
                      [](dem::Fraction f) { return static_cast<std::uint8_t>(f); });
       hdf5::write_uint8s(at, "fraction", {n}, fraction.data(), "1");
+      hdf5::write_int64s(at, "id", {n}, p.id.data(), "1");
     }
     {
       const hdf5::Id contacts = hdf5::open_or_create_group(g.get(), "contacts");
@@ -253,6 +256,22 @@ dem::SystemState read_state_from(StateReader& in) {
   for (const std::uint8_t f : in.read<std::uint8_t>("particles/fraction", {n}, per_particle)) {
     if (f > 1) in.refuse(in.where("particles/fraction") + " must be 0 (coarse) or 1 (fine)");
     p.fraction.push_back(static_cast<dem::Fraction>(f));
+  }
+  // Ids came in with renumbering (dem/space_order.hpp); a
+  // state written before them numbers its particles by index.
+  if (in.has("particles/id")) {
+    p.id = in.read<std::int64_t>("particles/id", {n}, per_particle);
+    std::vector<std::int64_t> sorted = p.id;
+    std::sort(sorted.begin(), sorted.end());
+    if (n > 0 && sorted.front() < 0)
+      in.refuse(in.where("particles/id") + " holds " + std::to_string(sorted.front()) +
+                ", outside the allowed range [0, 2^63)");
+    if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+      in.refuse(in.where("particles/id") + " gives id " + std::to_string(*twice) +
+                " to two particles; ids must be unique");
+  } else {
+    p.id.resize(n);
+    std::iota(p.id.begin(), p.id.end(), std::int64_t{0});
   }
 
   const std::vector<hsize_t> pair_shape = in.shape("contacts/pairs", true);

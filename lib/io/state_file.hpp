@@ -11,6 +11,9 @@
 //   G/particles/velocity          float64 [N,3]  m/s     at the half step t - dt/2
 //   G/particles/angular_velocity  float64 [N,3]  rad/s   at the half step
 //   G/particles/fraction          uint8   [N]    1       0 = coarse, 1 = fine
+//   G/particles/id                int64   [N]    1       who each particle is (ParticleSet::id):
+//                                                         the engine renumbers for speed, the id stays;
+//                                                         absent in older files (read as 0..N-1)
 //   G/contacts/pairs              int64   [M,2]  1       i < j, sorted by (i, j)
 //   G/contacts/shear_force        float64 [M,3]  N       stored tangential force on j
 //   G/walls/position              float64 [6]    m       x-, x+, y-, y+, z-, z+ planes

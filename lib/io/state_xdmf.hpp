@@ -28,6 +28,7 @@ inline std::vector<XdmfGrid> state_xdmf_grids(const std::string& name, const std
            std::nullopt,
            {{"radius", "particles/radius", N::float64, 1},
             {"fraction", "particles/fraction", N::uint8, 1},
+            {"id", "particles/id", N::int64, 1},
             {"velocity", "particles/velocity", N::float64, 3}}},
           {name + " contacts", group, n, XdmfSegments{"contacts/pairs", N::int64, m},
            {{"shear_force", "contacts/shear_force", N::float64, 3}}}};

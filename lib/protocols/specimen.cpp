@@ -6,11 +6,13 @@
 #include <functional>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <sstream>
 #include <unordered_map>
 
 #include "core/input_error.hpp"
+#include "dem/space_order.hpp"
 
 namespace triax::protocols {
 namespace {
@@ -252,49 +254,12 @@ PlacedSpecimen place_random(const SpecimenSpec& s, const PlacementProgress& prog
   place(radii.coarse, dem::Fraction::coarse);
   place(radii.fine, dem::Fraction::fine);
   if (progress) progress(total, total);
-  out.particles = spatially_ordered(std::move(out.particles), 2 * r_max);
+  // Numbered along a Z-order curve (dem/space_order.hpp: measured on 10^4
+  // packed spheres, 1.13x on one thread and 1.9x on two against random
+  // numbering), the ids this order: the numbering of the pack's states.
+  out.particles = dem::reordered(out.particles, dem::spatial_order(out.particles, 2 * r_max));
+  std::iota(out.particles.id.begin(), out.particles.id.end(), std::int64_t{0});
   return out;
-}
-
-dem::ParticleSet spatially_ordered(dem::ParticleSet ps, double cell) { return reordered(ps, spatial_order(ps, cell)); }
-
-dem::ParticleSet reordered(const dem::ParticleSet& ps, const std::vector<std::size_t>& order) {
-  dem::ParticleSet sorted;
-  for (const std::size_t p : order) {
-    sorted.add(ps.position[p], ps.radius[p], ps.fraction[p]);
-    sorted.velocity.back() = ps.velocity[p];
-    sorted.angular_velocity.back() = ps.angular_velocity[p];
-  }
-  return sorted;
-}
-
-std::vector<std::size_t> spatial_order(const dem::ParticleSet& ps, double cell, bool ties_by_position) {
-  // Morton (Z-order) code of each particle's cell: 21 bits per axis.
-  const auto spread = [](std::uint64_t v) {
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-  };
-  dem::Vec3 lo = dem::Vec3::Constant(INFINITY);
-  for (const auto& x : ps.position) lo = lo.cwiseMin(x);
-  std::vector<std::uint64_t> code(ps.size());
-  for (std::size_t p = 0; p < ps.size(); ++p) {
-    const dem::Vec3 c = (ps.position[p] - lo) / cell;
-    code[p] = spread(static_cast<std::uint64_t>(c[0])) | spread(static_cast<std::uint64_t>(c[1])) << 1 |
-              spread(static_cast<std::uint64_t>(c[2])) << 2;
-  }
-  std::vector<std::size_t> order(ps.size());
-  for (std::size_t p = 0; p < order.size(); ++p) order[p] = p;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (code[a] != code[b] || !ties_by_position) return code[a] < code[b];
-    const dem::Vec3 &x = ps.position[a], &y = ps.position[b];
-    return std::tie(x[0], x[1], x[2]) < std::tie(y[0], y[1], y[2]);
-  });
-  return order;
 }
 
 }  // namespace triax::protocols

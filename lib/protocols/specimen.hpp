@@ -77,17 +77,4 @@ PlacedSpecimen place_random(const SpecimenSpec& spec, const PlacementProgress& p
 // taken as 2 KiB plus 64 MiB for the program.
 double pack_memory_estimate(std::int64_t particles);
 
-// The particles renumbered along a Z-order curve over cells of size `cell`:
-// neighbours in space get nearby indices, so the step loop finds their data
-// in cache. Measured on 10^4 packed spheres: 1.13x on one thread and 1.9x on
-// two (random numbering made two threads slower than one).
-dem::ParticleSet spatially_ordered(dem::ParticleSet particles, double cell);
-// The order itself: entry k is the index in `particles` of the k-th
-// particle along the curve. Particles in one cell keep their order, or with
-// ties_by_position go by x, then y, then z, so that the order (and every
-// bit after it) does not depend on the order they came in.
-std::vector<std::size_t> spatial_order(const dem::ParticleSet& particles, double cell, bool ties_by_position = false);
-// `particles` taken in `order` (a permutation of its indices).
-dem::ParticleSet reordered(const dem::ParticleSet& particles, const std::vector<std::size_t>& order);
-
 }  // namespace triax::protocols

@@ -137,7 +137,7 @@ ThroughputResult timed(std::uint64_t steps, const std::function<void()>& run, co
   out.particles = system.particles().size();
   out.steps = steps;
   out.timestep = system.timestep();
-  const std::uint64_t rebuilds_before = rebuilds();
+  const std::uint64_t rebuilds_before = rebuilds(), renumberings_before = system.renumberings();
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
   run();
@@ -145,6 +145,7 @@ ThroughputResult timed(std::uint64_t steps, const std::function<void()>& run, co
   out.cpu_seconds = process_cpu_seconds() - cpu_start;
   out.particle_steps_per_second = static_cast<double>(out.particles) * static_cast<double>(steps) / out.seconds;
   out.neighbour_rebuilds = rebuilds() - rebuilds_before;
+  out.renumberings = system.renumberings() - renumberings_before;
   return out;
 }
 

@@ -44,6 +44,7 @@ struct ThroughputResult {
   double cpu_seconds = 0.0;   // this process's CPU time (all threads): robust to a busy machine
   double particle_steps_per_second = 0.0;
   std::uint64_t neighbour_rebuilds = 0;     // during the timed steps
+  std::uint64_t renumberings = 0;           // during them (dem/system.hpp, "Renumbering")
   double contacts_per_particle = 0.0;       // 2 M_bb / N, ball-ball with positive overlap
   double candidates_per_particle = 0.0;     // neighbour-list pairs / N
   double timestep = 0.0;

@@ -11,6 +11,7 @@
 
 #include "core/hash.hpp"
 #include "core/input_error.hpp"
+#include "dem/space_order.hpp"
 #include "io/config.hpp"
 #include "io/content_hash.hpp"
 #include "io/engine_config.hpp"
@@ -64,7 +65,7 @@ int run_bench_stage(const BenchOptions& options) {
     walls = parse_box(*options.box);
     if (!options.keep_file_order && ps.size() > 0) {
       const double r_max = *std::max_element(ps.radius.begin(), ps.radius.end());
-      ps = protocols::reordered(ps, protocols::spatial_order(ps, 2 * r_max, /*ties_by_position=*/true));
+      ps = dem::reordered(ps, dem::spatial_order(ps, 2 * r_max, /*ties_by_position=*/true));
     }
   } else {
     const auto packed =
@@ -107,6 +108,7 @@ int run_bench_stage(const BenchOptions& options) {
   std::printf("neighbour_rebuilds: %llu\nrebuild_us_per_particle: %.4f\ncoarse_grid_rebuild_us_per_particle: %.4f\n",
               static_cast<unsigned long long>(r.neighbour_rebuilds), r.rebuild_seconds_per_particle * 1e6,
               r.coarse_grid_rebuild_seconds_per_particle * 1e6);
+  std::printf("renumberings: %llu\n", static_cast<unsigned long long>(r.renumberings));
   std::printf("mean_wall_stress_kpa: %.3f\nunbalanced_force_ratio: %.3e\n", r.mean_wall_stress / 1e3,
               r.unbalanced_ratio);
   std::printf("peak_memory_mib: %.1f\nstate_hash: %s\nparticle_steps_per_second: %.6e\n",

@@ -144,6 +144,7 @@ void write_analysis(io::ArtifactWriter& w, const std::string& g, const SourceSta
   w.write_doubles(g + "/particles/position", {n, 3}, position, "m");
   w.write_doubles(g + "/particles/radius", {n}, ps.radius, "m");
   w.write_uint8s(g + "/particles/fraction", {n}, fraction, "1");
+  w.write_int64s(g + "/particles/id", {n}, ps.id, "1");
   w.write_int32s(g + "/particles/coordination", {n}, a.coordination, "1");
   w.write_uint8s(g + "/particles/rattler", {n}, a.rattler, "1");
 
@@ -191,6 +192,7 @@ std::vector<io::XdmfGrid> xdmf_grids(const std::string& name, const std::string&
            std::nullopt,
            {{"radius", "particles/radius", N::float64, 1},
             {"fraction", "particles/fraction", N::uint8, 1},
+            {"id", "particles/id", N::int64, 1},
             {"coordination", "particles/coordination", N::int32, 1},
             {"rattler", "particles/rattler", N::uint8, 1}}},
           {name + " force chains",

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "dem/space_order.hpp"
 #include "io/config.hpp"
 #include "io/engine_config.hpp"
 #include "io/sphere_csv.hpp"
@@ -142,7 +143,7 @@ PackInput read_pack_input(io::Config& config) {
 // finds the same order.
 std::vector<std::size_t> import_order(const dem::ParticleSet& file_order) {
   const double r_max = *std::max_element(file_order.radius.begin(), file_order.radius.end());
-  return protocols::spatial_order(file_order, 2 * r_max, /*ties_by_position=*/true);
+  return dem::spatial_order(file_order, 2 * r_max, /*ties_by_position=*/true);
 }
 
 // The imported spheres (in import_order) between walls at their bounding
@@ -169,7 +170,7 @@ dem::SystemState imported_specimen(const std::string& path, double max_overlap, 
   }
   dem::SystemState state;
   state.walls = protocols::bounding_box_walls(particles);
-  state.particles = protocols::reordered(particles, import_order(particles));
+  state.particles = dem::reordered(particles, import_order(particles));
   state.material = material;
   state.numerics = numerics;
   return state;

@@ -86,6 +86,7 @@ void expect_identical(const dem::SystemState& a, const dem::SystemState& b) {
   EXPECT_EQ(differing(a.particles.angular_velocity, b.particles.angular_velocity), 0);
   EXPECT_TRUE(same_doubles(a.particles.radius, b.particles.radius));
   EXPECT_EQ(a.particles.fraction, b.particles.fraction);
+  EXPECT_EQ(a.particles.id, b.particles.id);
   EXPECT_TRUE(same_doubles(a.walls.position, b.walls.position));
   EXPECT_TRUE(same_doubles(a.walls.velocity, b.walls.velocity));
   EXPECT_TRUE(same_doubles(a.walls.normal_force, b.walls.normal_force));
@@ -320,6 +321,43 @@ TEST_F(StateFileTest, MissingDatasetsAttributesAndGroupsAreNamed) {
     hdf5::check(H5Ldelete(f.get(), "/particles/radius", H5P_DEFAULT), "delete");
   }
   EXPECT_EQ(error_of([&] { read_state(path); }), path + ": /particles/radius is missing: not a specimen state");
+}
+
+TEST_F(StateFileTest, IdsTravelWithTheParticlesAndOlderStatesNumberByIndex) {
+  const std::string path = file("state.h5");
+  dem::SystemState state = random_system(1).state();
+  const auto n = static_cast<std::int64_t>(state.particles.size());
+  for (std::int64_t p = 0; p < n; ++p) state.particles.id[p] = 7 * (n - p);  // any unique ids
+  write_state_file(path, state);
+  EXPECT_EQ(read_state(path).particles.id, state.particles.id);
+  {
+    const hdf5::Id f = open_for_editing(path);
+    hdf5::check(H5Ldelete(f.get(), "/particles/id", H5P_DEFAULT), "delete");  // as written before ids
+  }
+  const std::vector<std::int64_t> by_index = read_state(path).particles.id;
+  ASSERT_EQ(by_index.size(), static_cast<std::size_t>(n));
+  for (std::int64_t p = 0; p < n; ++p) EXPECT_EQ(by_index[p], p);
+}
+
+TEST_F(StateFileTest, RepeatedOrNegativeIdsAreNamed) {
+  const std::string path = file("state.h5");
+  dem::SystemState state = random_system(1).state();
+  std::vector<std::int64_t> ids = state.particles.id;
+  const auto rewrite_ids = [&](const std::vector<std::int64_t>& with) {
+    const hdf5::Id f = open_for_editing(path);
+    hdf5::check(H5Ldelete(f.get(), "/particles/id", H5P_DEFAULT), "delete");
+    const hdf5::Id particles(H5Gopen2(f.get(), "/particles", H5P_DEFAULT), H5Gclose);
+    hdf5::write_int64s(particles.get(), "id", {with.size()}, with.data(), "1");
+  };
+  write_state_file(path, state);
+  ids[3] = ids[5];
+  rewrite_ids(ids);
+  EXPECT_EQ(error_of([&] { read_state(path); }),
+            path + ": /particles/id gives id 5 to two particles; ids must be unique");
+  ids[3] = -2;
+  rewrite_ids(ids);
+  EXPECT_EQ(error_of([&] { read_state(path); }),
+            path + ": /particles/id holds -2, outside the allowed range [0, 2^63)");
 }
 
 TEST_F(StateFileTest, MismatchedLengthsAreNamed) {
