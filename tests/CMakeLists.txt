@@ -32,6 +32,7 @@ triax_test(dem_test LIBS triax_dem SOURCES
   dem/measurements_test.cpp
   dem/share_plan_test.cpp
   dem/space_order_test.cpp
+  dem/touch_filter_test.cpp
   dem/input_validation_test.cpp
 )
 

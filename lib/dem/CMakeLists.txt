@@ -6,6 +6,7 @@ add_library(triax_dem
   measurements.cpp
   integration.cpp
   space_order.cpp
+  touch_filter.cpp
   neighbour_search.cpp
   share_plan.cpp
   system.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -14,6 +15,7 @@
 #include "dem/integration.hpp"
 #include "dem/linear_contact.hpp"
 #include "dem/space_order.hpp"
+#include "dem/touch_filter.hpp"
 
 namespace triax::dem {
 namespace {
@@ -198,6 +200,20 @@ void System::rebuild_neighbours() {
     hi[a] = walls_.position[2 * a + 1];
   }
   contacts_.rebuild(find_pairs(particles_.position, particles_.radius, lo, hi, skin_), particles_.size());
+  // The pair loop's pre-test where most candidates stay apart (it changes
+  // no bit, only which pairs the loop need not look at).
+  std::size_t overlapping = 0;
+  for (const Pair& p : contacts_.pairs()) {
+    const double rsum = particles_.radius[p.i] + particles_.radius[p.j];
+    overlapping += (particles_.position[p.j] - particles_.position[p.i]).squaredNorm() < rsum * rsum;
+  }
+  const bool mostly_apart = static_cast<double>(overlapping) <
+                            kTouchFilterBelowOverlapShare * static_cast<double>(contacts_.size());
+  touch_filter_ = mostly_apart ? touch_filter() : nullptr;
+  if (touch_filter_ != nullptr) {
+    packed_.resize(particles_.size());
+    pack_spheres(0, static_cast<std::int64_t>(particles_.size()));
+  }
   contacts_.set_normal_stiffness(stiffness_, material_.stiffness_reading);
   for (int w = 0; w < kWallCount; ++w) {
     auto& list = wall_candidates_[w];
@@ -265,6 +281,20 @@ class PairEvaluator {
     } else {
       batch_.add(k, branch, dist2, r_[i], r_[j], kn_[k], v_[i], v_[j], w_[i], w_[j], shear_[k]);
       if (batch_.full()) flush();
+    }
+  }
+
+  // take(k) for every pair k of [first, last) in order that the touch
+  // filter (touch_filter.hpp) lets through; those it drops are apart and
+  // hold no history, so visit would do nothing with them.
+  template <class Take>
+  void for_each_passing(std::int64_t first, std::int64_t last, TouchFilter filter, const PackedSphere* spheres,
+                        Take take) {
+    for (std::int64_t k = first; k < last; k += 64) {
+      const int count = static_cast<int>(std::min<std::int64_t>(64, last - k));
+      for (std::uint64_t through = filter(pairs_ + k, spheres, touching_ + k, count); through != 0;
+           through &= through - 1)
+        take(k + std::countr_zero(through));
     }
   }
 
@@ -350,17 +380,40 @@ void System::sum_pair_forces(int s) {
   const Pair* pairs = c.pairs().data();
   std::int64_t k = c.first_as_i[first];
   const std::int64_t end = c.first_as_i[last];
-  for (std::int64_t b = plan_.first_boundary[s];; ++b) {
-    const bool at_boundary = b < plan_.first_boundary[s + 1];
-    const std::int64_t run_end = at_boundary ? boundary[b] : end;
-    for (; k < run_end; ++k) evaluate.visit(k, pairs[k].i, pairs[k].j);
-    if (!at_boundary) break;
+  const std::int64_t last_boundary = plan_.first_boundary[s + 1];
+  const auto add_kept = [&](std::int64_t b) {
     evaluate.flush();
-    if (c.touching[k] == Touching::yes) {
-      force[pairs[k].i] -= kept[b].force_on_j;
-      if constexpr (!Frictionless) torque[pairs[k].i] -= kept[b].torque_i;
+    const std::int64_t q = boundary[b];
+    if (c.touching[q] == Touching::yes) {
+      force[pairs[q].i] -= kept[b].force_on_j;
+      if constexpr (!Frictionless) torque[pairs[q].i] -= kept[b].torque_i;
     }
-    ++k;
+  };
+  if (touch_filter_ == nullptr) {
+    for (std::int64_t b = plan_.first_boundary[s];; ++b) {
+      const bool at_boundary = b < last_boundary;
+      const std::int64_t run_end = at_boundary ? boundary[b] : end;
+      for (; k < run_end; ++k) evaluate.visit(k, pairs[k].i, pairs[k].j);
+      if (!at_boundary) break;
+      add_kept(b);
+      ++k;
+    }
+  } else {
+    // Filtered over the whole row range at once (runs cut at every
+    // boundary pair would leave the filter short rounds). A boundary pair
+    // it drops does not touch (its flag was set before the barrier): it
+    // adds nothing.
+    std::int64_t b = plan_.first_boundary[s];
+    std::int64_t next = b < last_boundary ? boundary[b] : end;
+    evaluate.for_each_passing(k, end, touch_filter_, packed_.data(), [&](std::int64_t q) {
+      while (next < q) next = ++b < last_boundary ? boundary[b] : end;
+      if (q == next) {
+        add_kept(b);
+        next = ++b < last_boundary ? boundary[b] : end;
+      } else {
+        evaluate.visit(q, pairs[q].i, pairs[q].j);
+      }
+    });
   }
   evaluate.flush();
 }
@@ -405,6 +458,13 @@ void System::apply_wall_forces(std::int64_t first, std::int64_t last) {
     const auto end = std::lower_bound(begin, list.end(), last);
     for (auto c = static_cast<std::size_t>(begin - list.begin()); c < static_cast<std::size_t>(end - list.begin()); ++c)
       if (forces[c] != kNotTouching) force_[list[c]][a] += s * forces[c];
+  }
+}
+
+void System::pack_spheres(std::int64_t first, std::int64_t last) {
+  for (std::int64_t p = first; p < last; ++p) {
+    const Vec3& x = particles_.position[p];
+    packed_[p] = PackedSphere{x.x(), x.y(), x.z(), particles_.radius[p]};
   }
 }
 
@@ -481,6 +541,7 @@ void System::advance_particles() {
       sum_pair_forces<Frictionless>(s);
       apply_wall_forces(share[s], share[s + 1]);
       max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));
+      if (touch_filter_ != nullptr) pack_spheres(share[s], share[s + 1]);
     }
     if (team != threads) {
 #pragma omp atomic write

@@ -14,6 +14,7 @@
 #include "dem/material.hpp"
 #include "dem/particles.hpp"
 #include "dem/share_plan.hpp"
+#include "dem/touch_filter.hpp"
 #include "dem/walls.hpp"
 
 namespace triax::dem {
@@ -150,6 +151,11 @@ class System {
   std::vector<double> wall_candidate_force_[kWallCount];   // N, by candidate, this step
   std::vector<double> wall_candidate_stiffness_[kWallCount];  // N/m, by candidate (wall_contact_stiffness)
   SharePlan plan_;  // until the next rebuild or rebalance
+  TouchFilter touch_filter_ = nullptr;  // the pair loop's pre-test, or none (touch_filter.hpp)
+  // What the filter reads: each particle's centre and radius, refreshed
+  // after each share moves (only while there is a filter).
+  std::vector<PackedSphere> packed_;
+  void pack_spheres(std::int64_t first, std::int64_t last);
   // Shares are cut in proportion to each thread's measured speed: the cores
   // of a machine need not be equal (on a 2-core VM here one stepped 27 %
   // slower than the other). The cut changes no result.
