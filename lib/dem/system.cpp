@@ -375,8 +375,7 @@ void System::sum_pair_forces(int s) {
   PairEvaluator<Frictionless, decltype(sum_into_both)> evaluate(particles_, contacts_, batch, material_.friction,
                                                                dt_, sum_into_both);
   // except the share's own boundary pairs, evaluated before the barrier:
-  // their kept result goes to i in its place. The pairs between two
-  // boundary pairs are one plain run.
+  // their kept result goes to i in its place.
   const Pair* pairs = c.pairs().data();
   std::int64_t k = c.first_as_i[first];
   const std::int64_t end = c.first_as_i[last];
@@ -389,31 +388,22 @@ void System::sum_pair_forces(int s) {
       if constexpr (!Frictionless) torque[pairs[q].i] -= kept[b].torque_i;
     }
   };
-  if (touch_filter_ == nullptr) {
-    for (std::int64_t b = plan_.first_boundary[s];; ++b) {
-      const bool at_boundary = b < last_boundary;
-      const std::int64_t run_end = at_boundary ? boundary[b] : end;
+  // The pairs between two boundary pairs are one run: filtered where there
+  // is a filter (touch_filter.hpp), so that the filter never reads a
+  // boundary pair's j, which the next share's thread has just moved.
+  for (std::int64_t b = plan_.first_boundary[s];; ++b) {
+    const bool at_boundary = b < last_boundary;
+    const std::int64_t run_end = at_boundary ? boundary[b] : end;
+    if (touch_filter_ == nullptr) {
       for (; k < run_end; ++k) evaluate.visit(k, pairs[k].i, pairs[k].j);
-      if (!at_boundary) break;
-      add_kept(b);
-      ++k;
+    } else {
+      evaluate.for_each_passing(k, run_end, touch_filter_, packed_.data(),
+                                [&](std::int64_t q) { evaluate.visit(q, pairs[q].i, pairs[q].j); });
+      k = run_end;
     }
-  } else {
-    // Filtered over the whole row range at once (runs cut at every
-    // boundary pair would leave the filter short rounds). A boundary pair
-    // it drops does not touch (its flag was set before the barrier): it
-    // adds nothing.
-    std::int64_t b = plan_.first_boundary[s];
-    std::int64_t next = b < last_boundary ? boundary[b] : end;
-    evaluate.for_each_passing(k, end, touch_filter_, packed_.data(), [&](std::int64_t q) {
-      while (next < q) next = ++b < last_boundary ? boundary[b] : end;
-      if (q == next) {
-        add_kept(b);
-        next = ++b < last_boundary ? boundary[b] : end;
-      } else {
-        evaluate.visit(q, pairs[q].i, pairs[q].j);
-      }
-    });
+    if (!at_boundary) break;
+    add_kept(b);
+    ++k;
   }
   evaluate.flush();
 }
