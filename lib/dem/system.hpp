@@ -1,7 +1,8 @@
 #pragma once
 // The engine's one public object: spheres between six walls, stepped with
 // central differences. One step is
-//   refresh candidates (when the skin is used up) -> pair forces, each
+//   refresh candidates (when the skin is used up) -> renumber (every 1000
+//   steps, when the order has decayed: "Renumbering" below) -> pair forces, each
 //   summed into both its particles in pair order (every particle's partners
 //   ascending) -> wall forces -> local damping and integration -> servo ->
 //   walls move,
