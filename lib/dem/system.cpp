@@ -239,6 +239,11 @@ namespace {
 // torque_term_i, torque_term_j)` in the order the pairs were visited. The
 // torque terms are lever (n x f_s), which the sums subtract from each
 // side's torque; without friction they are zero and not computed.
+// An emit that also takes kept results (a boundary pair's, by slot) in
+// their place in the order of the pairs.
+template <class Emit>
+concept TakesKept = requires(Emit& e, std::int64_t slot) { e.kept(slot); };
+
 template <bool Frictionless, class Emit>
 class PairEvaluator {
  public:
@@ -298,12 +303,29 @@ class PairEvaluator {
     }
   }
 
-  // Evaluate what is waiting in the batch and hand it on.
+  // Hand emit.kept(slot) on for a boundary pair (i, j) once every pair
+  // visited before it has been handed on. It may wait for the end of the
+  // batch: the pairs visited after it are i's later partners, themselves
+  // boundary pairs, and rows after i's, which do not hold i. Flushing the
+  // batch at each boundary pair instead left it a quarter full and cost
+  // half the batch time again on two threads.
+  void then_kept(std::int64_t slot)
+    requires TakesKept<Emit>
+  {
+    if constexpr (Frictionless) {
+      emit_.kept(slot);
+    } else {
+      if (kept_count_ == kKeptCapacity) flush();
+      kept_slot_[kept_count_++] = slot;
+    }
+  }
+
+  // Evaluate what is waiting in the batch and hand it on, then the kept
+  // slots waiting with it.
   void flush() {
     if constexpr (!Frictionless) {
-      if (batch_.count == 0) return;
       ContactBatch& b = batch_;
-      evaluate_contact_batch(b, mu_, dt_);
+      if (b.count > 0) evaluate_contact_batch(b, mu_, dt_);
       for (int l = 0; l < b.count; ++l) {
         const std::int64_t k = b.pair[l];
         shear_[k] = Vec3(b.fsx[l], b.fsy[l], b.fsz[l]);
@@ -311,6 +333,9 @@ class PairEvaluator {
               Vec3(b.tjx[l], b.tjy[l], b.tjz[l]));
       }
       b.count = 0;
+      if constexpr (TakesKept<Emit>)
+        for (int q = 0; q < kept_count_; ++q) emit_.kept(kept_slot_[q]);
+      kept_count_ = 0;
     }
   }
 
@@ -325,6 +350,10 @@ class PairEvaluator {
   ContactBatch& batch_;
   double mu_, dt_;
   Emit emit_;
+  // Kept slots waiting with the batch.
+  static constexpr int kKeptCapacity = 16;
+  int kept_count_ = 0;
+  std::int64_t kept_slot_[kKeptCapacity];
 };
 
 }  // namespace
@@ -361,33 +390,38 @@ void System::sum_pair_forces(int s) {
     if constexpr (!Frictionless) torque[in.particle] -= kept[in.slot].torque_j;
   }
   // then every pair of the share's rows in order, each summed into both of
-  // its particles as soon as it is evaluated,
-  const auto sum_into_both = [force, torque](std::int64_t, std::int32_t i, std::int32_t j, const Vec3& f,
-                                             const Vec3& ti, const Vec3& tj) {
-    force[j] += f;
-    force[i] -= f;
-    if constexpr (!Frictionless) {
-      torque[i] -= ti;
-      torque[j] -= tj;
+  // its particles as soon as it is evaluated, except the share's own
+  // boundary pairs, evaluated before the barrier: their kept result goes to
+  // i in its place.
+  const Pair* pairs = c.pairs().data();
+  struct SumIntoBoth {
+    Vec3 *force, *torque;
+    const ContactList* c;
+    const std::int64_t* boundary;
+    const PairLoad* load;
+    void operator()(std::int64_t, std::int32_t i, std::int32_t j, const Vec3& f, const Vec3& ti,
+                    const Vec3& tj) const {
+      force[j] += f;
+      force[i] -= f;
+      if constexpr (!Frictionless) {
+        torque[i] -= ti;
+        torque[j] -= tj;
+      }
+    }
+    void kept(std::int64_t b) const {
+      const std::int64_t q = boundary[b];
+      if (c->touching[q] == Touching::no) return;
+      const std::int32_t i = c->pairs()[q].i;
+      force[i] -= load[b].force_on_j;
+      if constexpr (!Frictionless) torque[i] -= load[b].torque_i;
     }
   };
   ContactBatch batch;
-  PairEvaluator<Frictionless, decltype(sum_into_both)> evaluate(particles_, contacts_, batch, material_.friction,
-                                                               dt_, sum_into_both);
-  // except the share's own boundary pairs, evaluated before the barrier:
-  // their kept result goes to i in its place.
-  const Pair* pairs = c.pairs().data();
+  PairEvaluator<Frictionless, SumIntoBoth> evaluate(particles_, contacts_, batch, material_.friction, dt_,
+                                                    SumIntoBoth{force, torque, &c, boundary, kept});
   std::int64_t k = c.first_as_i[first];
   const std::int64_t end = c.first_as_i[last];
   const std::int64_t last_boundary = plan_.first_boundary[s + 1];
-  const auto add_kept = [&](std::int64_t b) {
-    evaluate.flush();
-    const std::int64_t q = boundary[b];
-    if (c.touching[q] == Touching::yes) {
-      force[pairs[q].i] -= kept[b].force_on_j;
-      if constexpr (!Frictionless) torque[pairs[q].i] -= kept[b].torque_i;
-    }
-  };
   // The pairs between two boundary pairs are one run: filtered where there
   // is a filter (touch_filter.hpp), so that the filter never reads a
   // boundary pair's j, which the next share's thread has just moved.
@@ -402,7 +436,7 @@ void System::sum_pair_forces(int s) {
       k = run_end;
     }
     if (!at_boundary) break;
-    add_kept(b);
+    evaluate.then_kept(b);
     ++k;
   }
   evaluate.flush();
