@@ -4,6 +4,7 @@ add_library(triax_dem
   contact_list.cpp
   material.cpp
   measurements.cpp
+  particles.cpp
   integration.cpp
   space_order.cpp
   touch_filter.cpp

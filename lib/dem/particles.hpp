@@ -4,6 +4,7 @@
 // inertia and stiffness are derived from radius and material by System.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "dem/types.hpp"
@@ -24,6 +25,13 @@ struct ParticleSet {
 
   std::size_t size() const { return radius.size(); }
 
+  // Whether spheres i and j overlap (|x_j - x_i| < r_i + r_j), the test
+  // the force law applies.
+  bool overlap(std::size_t i, std::size_t j) const {
+    const double rsum = radius[i] + radius[j];
+    return (position[j] - position[i]).squaredNorm() < rsum * rsum;
+  }
+
   // Append a particle at rest, its id its index.
   void add(const Vec3& x, double r, Fraction f) {
     id.push_back(static_cast<std::int64_t>(radius.size()));
@@ -34,5 +42,10 @@ struct ParticleSet {
     fraction.push_back(f);
   }
 };
+
+// What is wrong with a list of ids (each must be >= 0 and none repeated),
+// as the end of a sentence naming the list ("holds -1, outside ..."), or
+// empty if nothing is.
+std::string id_fault(const std::vector<std::int64_t>& id);
 
 }  // namespace triax::dem

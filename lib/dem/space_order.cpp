@@ -84,8 +84,7 @@ double overlapping_pair_gap(const ParticleSet& ps, const std::vector<Pair>& cand
   }
   double gap = 0.0;
   for (const Pair& p : candidates) {
-    const double rsum = ps.radius[p.i] + ps.radius[p.j];
-    if ((ps.position[p.j] - ps.position[p.i]).squaredNorm() >= rsum * rsum) continue;
+    if (!ps.overlap(p.i, p.j)) continue;
     gap += order.empty() ? p.j - p.i : std::abs(renamed[p.j] - renamed[p.i]);
   }
   return gap;

@@ -93,11 +93,7 @@ void System::validate_geometry() const {
     refuse("particles: position, velocity, angular velocity, radius and fraction must have one entry per particle");
   if (n >= static_cast<std::size_t>(INT32_MAX)) refuse("particles: at most 2^31 - 2 particles");
   if (particles_.id.size() != n) refuse("particles: id must have one entry per particle");
-  std::vector<std::int64_t> ids = particles_.id;
-  std::sort(ids.begin(), ids.end());
-  if (n > 0 && ids.front() < 0) refuse("particles: id = " + std::to_string(ids.front()) + " is outside the allowed range [0, 2^63)");
-  const auto twice = std::adjacent_find(ids.begin(), ids.end());
-  if (twice != ids.end()) refuse("particles: id " + std::to_string(*twice) + " is given to two particles; ids must be unique");
+  if (const std::string fault = id_fault(particles_.id); !fault.empty()) refuse("particles: the id list " + fault);
   for (int a = 0; a < 3; ++a)
     if (!(walls_.length(a) > 0) || !std::isfinite(walls_.length(a)))
       refuse("walls: the box length along axis " + std::to_string(a) + " must be in (0, inf)");
@@ -203,10 +199,7 @@ void System::rebuild_neighbours() {
   // The pair loop's pre-test where most candidates stay apart (it changes
   // no bit, only which pairs the loop need not look at).
   std::size_t overlapping = 0;
-  for (const Pair& p : contacts_.pairs()) {
-    const double rsum = particles_.radius[p.i] + particles_.radius[p.j];
-    overlapping += (particles_.position[p.j] - particles_.position[p.i]).squaredNorm() < rsum * rsum;
-  }
+  for (const Pair& p : contacts_.pairs()) overlapping += particles_.overlap(p.i, p.j);
   const bool mostly_apart = static_cast<double>(overlapping) <
                             kTouchFilterBelowOverlapShare * static_cast<double>(contacts_.size());
   touch_filter_ = mostly_apart ? touch_filter() : nullptr;

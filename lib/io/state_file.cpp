@@ -261,14 +261,8 @@ dem::SystemState read_state_from(StateReader& in) {
   // state written before them numbers its particles by index.
   if (in.has("particles/id")) {
     p.id = in.read<std::int64_t>("particles/id", {n}, per_particle);
-    std::vector<std::int64_t> sorted = p.id;
-    std::sort(sorted.begin(), sorted.end());
-    if (n > 0 && sorted.front() < 0)
-      in.refuse(in.where("particles/id") + " holds " + std::to_string(sorted.front()) +
-                ", outside the allowed range [0, 2^63)");
-    if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
-      in.refuse(in.where("particles/id") + " gives id " + std::to_string(*twice) +
-                " to two particles; ids must be unique");
+    if (const std::string fault = dem::id_fault(p.id); !fault.empty())
+      in.refuse(in.where("particles/id") + " " + fault);
   } else {
     p.id.resize(n);
     std::iota(p.id.begin(), p.id.end(), std::int64_t{0});

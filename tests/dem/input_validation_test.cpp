@@ -47,5 +47,18 @@ TEST(InputValidation, RefusesNonPhysicalParameters) {
   EXPECT_EQ(refusal(one(), m, n), "");
 }
 
+TEST(InputValidation, RefusesRepeatedOrNegativeIds) {
+  ParticleSet ps = one();
+  ps.add(Vec3::Constant(2e-4), 1e-4, Fraction::coarse);
+  ps.id = {3, 3};
+  EXPECT_EQ(refusal(ps, Material{}, Numerics{}),
+            "particles: the id list gives id 3 to two particles; ids must be unique");
+  ps.id = {3, -1};
+  EXPECT_EQ(refusal(ps, Material{}, Numerics{}),
+            "particles: the id list holds -1, outside the allowed range [0, 2^63)");
+  ps.id = {7, 3};  // any distinct ids, in any order
+  EXPECT_EQ(refusal(ps, Material{}, Numerics{}), "");
+}
+
 }  // namespace
 }  // namespace triax::dem
