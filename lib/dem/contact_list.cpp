@@ -9,16 +9,17 @@ bool key_less(const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i &&
 
 }  // namespace
 
-void ContactList::rebuild(std::vector<Pair> new_pairs, std::size_t particle_count) {
+void ContactList::rebuild(std::vector<Pair>& new_pairs, std::size_t particle_count) {
   // Merge walk over the two sorted lists carries the history across.
-  std::vector<Vec3> carried(new_pairs.size(), Vec3::Zero());
+  std::vector<Vec3>& carried = spare_shear_force_;
+  carried.assign(new_pairs.size(), Vec3::Zero());
   std::size_t old = 0;
   for (std::size_t k = 0; k < new_pairs.size(); ++k) {
     while (old < pair_.size() && key_less(pair_[old], new_pairs[k])) ++old;
     if (old < pair_.size() && pair_[old] == new_pairs[k]) carried[k] = shear_force[old];
   }
-  pair_ = std::move(new_pairs);
-  shear_force = std::move(carried);
+  pair_.swap(new_pairs);
+  shear_force.swap(carried);
   const std::size_t m = pair_.size();
   touching.resize(m);
   for (std::size_t k = 0; k < m; ++k) touching[k] = shear_force[k] != Vec3::Zero() ? Touching::yes : Touching::no;

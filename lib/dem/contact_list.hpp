@@ -20,7 +20,9 @@ class ContactList {
  public:
   // Replace the candidates by new_pairs (sorted by (i, j)), keeping the
   // shear force of every pair present in both; rebuilds the row index.
-  void rebuild(std::vector<Pair> new_pairs, std::size_t particle_count);
+  // new_pairs is left holding the old candidates' storage, for the next
+  // search to fill (no fresh pages at each rebuild).
+  void rebuild(std::vector<Pair>& new_pairs, std::size_t particle_count);
 
   // Seed histories (a restart): every given pair must be a candidate.
   // Returns the number of pairs that were not, which the caller reports.
@@ -49,6 +51,7 @@ class ContactList {
 
  private:
   std::vector<Pair> pair_;
+  std::vector<Vec3> spare_shear_force_;  // the last rebuild's old histories' storage
 };
 
 }  // namespace triax::dem

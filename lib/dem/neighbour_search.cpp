@@ -38,9 +38,11 @@ struct Grid {
   std::int64_t cells() const { return static_cast<std::int64_t>(cell_start.size()) - 1; }
 };
 
-Grid build_grid(const std::vector<Vec3>& position, const std::vector<std::int32_t>& subset, const Vec3& lo,
-                const Vec3& hi, double h) {
-  Grid g;
+// Fills g with the members of `subset` (cell_of_member and fill are
+// scratch; every vector keeps its storage from the last search).
+void build_grid(const std::vector<Vec3>& position, const std::vector<std::int32_t>& subset, const Vec3& lo,
+                const Vec3& hi, double h, Grid& g, std::vector<std::int32_t>& cell_of_member,
+                std::vector<std::int32_t>& fill) {
   g.lo = lo;
   // Keep the cell count near the member count even for a dilute box.
   const double max_cells = std::max<double>(64.0, 8.0 * static_cast<double>(subset.size()));
@@ -53,17 +55,16 @@ Grid build_grid(const std::vector<Vec3>& position, const std::vector<std::int32_
   g.h = h;
   for (int a = 0; a < 3; ++a) g.n[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / h)));
   const std::size_t cells = static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2];
-  std::vector<std::int32_t> cell(subset.size());
+  cell_of_member.resize(subset.size());
   g.cell_start.assign(cells + 1, 0);
   for (std::size_t k = 0; k < subset.size(); ++k) {
-    cell[k] = g.cell_of(position[subset[k]]);
-    ++g.cell_start[cell[k] + 1];
+    cell_of_member[k] = g.cell_of(position[subset[k]]);
+    ++g.cell_start[cell_of_member[k] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) g.cell_start[c + 1] += g.cell_start[c];
   g.members.resize(subset.size());
-  std::vector<std::int32_t> fill(g.cell_start.begin(), g.cell_start.end() - 1);
-  for (std::size_t k = 0; k < subset.size(); ++k) g.members[fill[cell[k]]++] = subset[k];
-  return g;
+  fill.assign(g.cell_start.begin(), g.cell_start.end() - 1);
+  for (std::size_t k = 0; k < subset.size(); ++k) g.members[fill[cell_of_member[k]]++] = subset[k];
 }
 
 struct Counters {
@@ -124,33 +125,73 @@ void scan(const Grid& g, std::int32_t i, double reach, const std::vector<Vec3>& 
   }
 }
 
-// Sort by (i, j) with a counting sort on i, then by j within each i.
-std::vector<Pair> sort_pairs(const std::vector<Pair>& pairs, std::size_t count) {
-  std::vector<std::int64_t> start(count + 1, 0);
-  for (const Pair& p : pairs) ++start[p.i + 1];
+// The found parts sorted by (i, j) into out: a counting sort on i, then by
+// j within each i (the rows in parallel; each row's order is unique, so the
+// thread count changes nothing).
+void sort_pairs(const std::vector<std::vector<Pair>>& parts, std::size_t count, int threads,
+                std::vector<std::int64_t>& start, std::vector<std::int64_t>& fill, std::vector<Pair>& out) {
+  start.assign(count + 1, 0);
+  std::size_t total = 0;
+  for (const auto& part : parts) {
+    total += part.size();
+    for (const Pair& p : part) ++start[p.i + 1];
+  }
   for (std::size_t k = 0; k < count; ++k) start[k + 1] += start[k];
-  std::vector<Pair> sorted(pairs.size());
-  std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
-  for (const Pair& p : pairs) sorted[fill[p.i]++] = p;
-  for (std::size_t k = 0; k < count; ++k)
-    std::sort(sorted.begin() + start[k], sorted.begin() + start[k + 1],
-              [](const Pair& a, const Pair& b) { return a.j < b.j; });
-  return sorted;
+  out.resize(total);
+  fill.assign(start.begin(), start.end() - 1);
+  for (const auto& part : parts)
+    for (const Pair& p : part) out[fill[p.i]++] = p;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k)
+    std::sort(out.begin() + start[k], out.begin() + start[k + 1], [](const Pair& a, const Pair& b) { return a.j < b.j; });
 }
 
 }  // namespace
 
+struct NeighbourSearch::Buffers {
+  std::vector<std::int32_t> small, large, cell_of_member, fill;
+  Grid small_grid, large_grid;
+  std::vector<std::vector<Pair>> found;  // by thread
+  std::vector<Counters> counters;        // by thread
+  std::vector<std::int64_t> row_start, row_fill;
+};
+
+NeighbourSearch::NeighbourSearch() : buffers_(std::make_unique<Buffers>()) {}
+NeighbourSearch::~NeighbourSearch() = default;
+NeighbourSearch::NeighbourSearch(const NeighbourSearch&) : NeighbourSearch() {}
+NeighbourSearch& NeighbourSearch::operator=(const NeighbourSearch& other) {
+  if (this != &other) buffers_ = std::make_unique<Buffers>();
+  return *this;
+}
+NeighbourSearch::NeighbourSearch(NeighbourSearch&&) noexcept = default;
+NeighbourSearch& NeighbourSearch::operator=(NeighbourSearch&&) noexcept = default;
+
 std::vector<Pair> find_pairs(const std::vector<Vec3>& position, const std::vector<double>& radius,
                              const Vec3& lo, const Vec3& hi, double skin, double cell_size,
                              NeighbourSearchStats* stats) {
+  std::vector<Pair> out;
+  NeighbourSearch().find(position, radius, lo, hi, skin, out, cell_size, stats);
+  return out;
+}
+
+void NeighbourSearch::find(const std::vector<Vec3>& position, const std::vector<double>& radius, const Vec3& lo,
+                           const Vec3& hi, double skin, std::vector<Pair>& out, double cell_size,
+                           NeighbourSearchStats* stats) {
+  if (!buffers_) buffers_ = std::make_unique<Buffers>();  // moved from
+  Buffers& b = *buffers_;
   const std::size_t count = position.size();
-  if (count == 0) return {};
+  out.clear();
+  if (stats) *stats = NeighbourSearchStats{};
+  if (count == 0) return;
   const auto [min_it, max_it] = std::minmax_element(radius.begin(), radius.end());
   const double r_min = *min_it, r_max = *max_it;
   // Two size classes split at the geometric mean when the sizes differ enough.
   const bool two = cell_size <= 0 && r_max > 1.5 * r_min;
   const double split = two ? std::sqrt(r_min * r_max) : std::numeric_limits<double>::infinity();
-  std::vector<std::int32_t> small, large;
+  std::vector<std::int32_t>& small = b.small;
+  std::vector<std::int32_t>& large = b.large;
+  small.clear();
+  large.clear();
   double r_small_max = 0.0;
   for (std::size_t p = 0; p < count; ++p) {
     if (radius[p] <= split) {
@@ -160,17 +201,23 @@ std::vector<Pair> find_pairs(const std::vector<Vec3>& position, const std::vecto
       large.push_back(static_cast<std::int32_t>(p));
     }
   }
-  const Grid small_grid = build_grid(position, small, lo, hi, cell_size > 0 ? cell_size : 2 * r_small_max + skin);
-  const Grid large_grid = two ? build_grid(position, large, lo, hi, 2 * r_max + skin) : Grid{};
+  const Grid& small_grid = b.small_grid;
+  const Grid& large_grid = b.large_grid;
+  build_grid(position, small, lo, hi, cell_size > 0 ? cell_size : 2 * r_small_max + skin, b.small_grid,
+             b.cell_of_member, b.fill);
+  if (two) build_grid(position, large, lo, hi, 2 * r_max + skin, b.large_grid, b.cell_of_member, b.fill);
 
   // Each thread searches a contiguous block of particles; the final sort
   // makes the result independent of the thread count anyway.
   const int threads = count >= 1024 ? omp_get_max_threads() : 1;
-  std::vector<std::vector<Pair>> found(threads);
-  std::vector<Counters> counters(threads);
+  b.found.resize(static_cast<std::size_t>(threads));
+  b.counters.assign(static_cast<std::size_t>(threads), Counters{});
+  std::vector<std::vector<Pair>>& found = b.found;
+  std::vector<Counters>& counters = b.counters;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
+    found[t].clear();
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
       const auto i = static_cast<std::int32_t>(k);
@@ -187,10 +234,7 @@ std::vector<Pair> find_pairs(const std::vector<Vec3>& position, const std::vecto
       }
     }
   }
-  std::vector<Pair> all;
-  for (const auto& part : found) all.insert(all.end(), part.begin(), part.end());
   if (stats) {
-    *stats = NeighbourSearchStats{};
     stats->cells = small_grid.cells() + (two ? large_grid.cells() : 0);
     stats->cell_size = small_grid.h;
     stats->two_grids = two;
@@ -199,7 +243,7 @@ std::vector<Pair> find_pairs(const std::vector<Vec3>& position, const std::vecto
       stats->cells_visited += c.cells_visited;
     }
   }
-  return sort_pairs(all, count);
+  sort_pairs(found, count, threads, b.row_start, b.row_fill, out);
 }
 
 std::vector<Pair> find_pairs_brute_force(const std::vector<Vec3>& position,

@@ -10,6 +10,7 @@
 // r_coarse + r_fine,max + skin only (~200 cells for a handful of coarse
 // particles). Equal or close sizes (r_max < 1.5 r_min) use one grid.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "dem/types.hpp"
@@ -38,6 +39,28 @@ struct NeighbourSearchStats {
 std::vector<Pair> find_pairs(const std::vector<Vec3>& position, const std::vector<double>& radius,
                              const Vec3& lo, const Vec3& hi, double skin, double cell_size = 0.0,
                              NeighbourSearchStats* stats = nullptr);
+
+// find_pairs with its working memory kept from one search to the next, and
+// the pairs written into the storage of `out`. A System searches again at
+// every rebuild; fresh buffers each time meant fresh pages, and faulting
+// them in took about a third of a search on the 2-core VM here. A copy
+// starts with empty buffers: they are scratch, not state.
+class NeighbourSearch {
+ public:
+  NeighbourSearch();
+  ~NeighbourSearch();
+  NeighbourSearch(const NeighbourSearch&);
+  NeighbourSearch& operator=(const NeighbourSearch&);
+  NeighbourSearch(NeighbourSearch&&) noexcept;
+  NeighbourSearch& operator=(NeighbourSearch&&) noexcept;
+
+  void find(const std::vector<Vec3>& position, const std::vector<double>& radius, const Vec3& lo, const Vec3& hi,
+            double skin, std::vector<Pair>& out, double cell_size = 0.0, NeighbourSearchStats* stats = nullptr);
+
+ private:
+  struct Buffers;
+  std::unique_ptr<Buffers> buffers_;
+};
 
 // The same by testing every pair: the reference for tests.
 std::vector<Pair> find_pairs_brute_force(const std::vector<Vec3>& position,

@@ -195,7 +195,8 @@ void System::rebuild_neighbours() {
     lo[a] = walls_.position[2 * a];
     hi[a] = walls_.position[2 * a + 1];
   }
-  contacts_.rebuild(find_pairs(particles_.position, particles_.radius, lo, hi, skin_), particles_.size());
+  search_.find(particles_.position, particles_.radius, lo, hi, skin_, found_pairs_);
+  contacts_.rebuild(found_pairs_, particles_.size());
   // The pair loop's pre-test where most candidates stay apart (it changes
   // no bit, only which pairs the loop need not look at).
   std::size_t overlapping = 0;

@@ -143,6 +143,11 @@ class System {
   Material material_;
   Numerics numerics_;
   ContactList contacts_;
+  // The neighbour search's memory, and the storage it fills next (the
+  // candidates before the last rebuild): kept, so a rebuild touches no
+  // fresh pages.
+  NeighbourSearch search_;
+  std::vector<Pair> found_pairs_;
 
   std::vector<double> inv_mass_, inv_inertia_, stiffness_;
   // 1/m dt and 1/I dt per component (3 per particle), for integration.hpp.

@@ -33,10 +33,14 @@ double time_one_search(const dem::System& s, double cell_size) {
   }
   const double r_min = *std::min_element(ps.radius.begin(), ps.radius.end());
   const double skin = s.numerics().neighbour_skin * r_min;
+  // One search object and one output, as a System keeps them from one
+  // rebuild to the next (the first search also pays for fresh memory).
+  dem::NeighbourSearch search;
+  std::vector<dem::Pair> pairs;
   double best = INFINITY;
   for (int repeat = 0; repeat < 3; ++repeat) {
     const auto start = std::chrono::steady_clock::now();
-    const auto pairs = dem::find_pairs(ps.position, ps.radius, lo, hi, skin, cell_size);
+    search.find(ps.position, ps.radius, lo, hi, skin, pairs, cell_size);
     best = std::min(best, seconds_since(start));
   }
   return best / static_cast<double>(ps.size());

@@ -61,6 +61,30 @@ TEST(NeighbourSearch, MatchesBruteForceAtSizeRatio1) {
   expect_same_as_brute_force(random_cloud(3000, 1.0, 0.5, skin, 2), skin);
 }
 
+TEST(NeighbourSearch, OneSearchReusedFindsWhatAFreshOneFinds) {
+  // What a System does at each rebuild: the same search object, its output
+  // vector handed back; here across clouds that need two grids, one grid,
+  // more and fewer particles and pairs, and 1 to 3 threads.
+  const double skin = 0.001;
+  NeighbourSearch search;
+  std::vector<Pair> out;
+  unsigned seed = 20;
+  for (const auto& [count, ratio] : {std::pair{6000, 4.0}, {1500, 1.0}, {3000, 4.0}, {200, 4.0}, {4000, 1.0}}) {
+    const Cloud c = random_cloud(count, ratio, 0.9, skin, ++seed);
+    for (int threads : {1, 2, 3}) {
+      omp_set_num_threads(threads);
+      search.find(c.x, c.r, Vec3::Zero(), Vec3::Ones(), skin, out);
+      EXPECT_EQ(out, find_pairs_brute_force(c.x, c.r, skin)) << count << " particles, " << threads << " threads";
+    }
+  }
+  omp_set_num_threads(1);
+  // A copy holds no buffers of its own yet and searches as well.
+  NeighbourSearch copy = search;
+  const Cloud c = random_cloud(2500, 4.0, 0.9, skin, 99);
+  copy.find(c.x, c.r, Vec3::Zero(), Vec3::Ones(), skin, out);
+  EXPECT_EQ(out, find_pairs_brute_force(c.x, c.r, skin));
+}
+
 TEST(NeighbourSearch, FindsParticlesOutsideTheGridBox) {
   // Particles overlapping a wall sit outside [lo, hi]: clamped, not lost.
   Cloud c = random_cloud(2000, 4.0, 0.9, 0.001, 3);
