@@ -11,12 +11,9 @@ std::int64_t particle_work(const ContactList& c, std::int64_t p) {
 
 // First particle of each share: share s ends where the work done reaches
 // its part of the total, speed[0] + ... + speed[s] over the sum of all.
-// The walls' work (before the barrier, with the boundary pairs) is counted
-// as the last share's.
-std::vector<std::int64_t> proportional_cut(const ContactList& c, std::int64_t n, std::int64_t wall_work,
-                                           const std::vector<double>& speed) {
+std::vector<std::int64_t> proportional_cut(const ContactList& c, std::int64_t n, const std::vector<double>& speed) {
   const auto count = static_cast<int>(speed.size());
-  double total = static_cast<double>(wall_work), all_speed = 0.0;
+  double total = 0.0, all_speed = 0.0;
   for (std::int64_t p = 0; p < n; ++p) total += static_cast<double>(particle_work(c, p));
   for (const double v : speed) all_speed += v;
   std::vector<std::int64_t> first(static_cast<std::size_t>(count) + 1, n);
@@ -36,12 +33,10 @@ std::vector<std::int64_t> proportional_cut(const ContactList& c, std::int64_t n,
 
 }  // namespace
 
-SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, std::int64_t wall_candidates,
-                      const std::vector<double>& speed) {
+SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, const std::vector<double>& speed) {
   const auto count = static_cast<int>(speed.size());
-  const std::int64_t wall_work = StepWork::wall_candidate * wall_candidates;
   SharePlan plan;
-  plan.first_particle = proportional_cut(contacts, particle_count, wall_work, speed);
+  plan.first_particle = proportional_cut(contacts, particle_count, speed);
   const std::vector<Pair>& pairs = contacts.pairs();
   const std::vector<std::int64_t>& first = plan.first_particle;
   // Share of a particle: the shares are few, so a walk beats a search.
@@ -72,12 +67,10 @@ SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, 
   }
   plan.first_incoming[count] = static_cast<std::int64_t>(e);
 
-  // The early parts: equal work, the walls' totals with the last one.
+  // The early parts: equal numbers of slots.
   const auto slots = static_cast<std::int64_t>(plan.boundary_pairs.size());
-  const std::int64_t early_work = StepWork::own_pair * slots + wall_work;
   plan.first_early_slot.assign(static_cast<std::size_t>(count) + 1, slots);
-  for (int s = 0; s < count; ++s)
-    plan.first_early_slot[s] = std::min(slots, early_work * s / count / StepWork::own_pair);
+  for (int s = 0; s < count; ++s) plan.first_early_slot[s] = slots * s / count;
 
   plan.work.assign(static_cast<std::size_t>(count), 0);
   for (int s = 0; s < count; ++s) {

@@ -32,10 +32,9 @@ struct SharePlan {
   };
   std::vector<Incoming> incoming;
   std::vector<std::int64_t> first_incoming;
-  // Before the barrier the boundary pairs are evaluated in parts of about
-  // equal work, the walls' totals counted with the last part: part s is
-  // slots [first_early_slot[s], first_early_slot[s + 1]) and is taken by
-  // share s's thread.
+  // Before the barrier the boundary pairs are evaluated in parts of equal
+  // size: part s is slots [first_early_slot[s], first_early_slot[s + 1])
+  // and is taken by share s's thread.
   std::vector<std::int64_t> first_early_slot;
   // Each share's work after the barrier in StepWork units (what its
   // thread's speed is measured against).
@@ -46,17 +45,15 @@ struct SharePlan {
 
 // Work per particle, in instructions measured with callgrind on a dense
 // binary packing: evaluating the pairs it owns (it is their i) and summing
-// each into both particles, and integrating it; and per wall candidate
-// (the walls' totals are the last share's).
+// each into both particles, and integrating it (a wall candidate's force,
+// summed by its share's thread, is left to the measured speeds).
 struct StepWork {
-  static constexpr std::int64_t own_pair = 164, particle = 150, wall_candidate = 30;
+  static constexpr std::int64_t own_pair = 164, particle = 150;
 };
 
 // Cut `particle_count` particles into one share per entry of `speed`, each
 // with work in proportion to its entry (the measured speed of the thread
-// that takes it; the last share also carries the walls' `wall_candidates`),
-// and list the boundary pairs. Any cut gives the same sums.
-SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, std::int64_t wall_candidates,
-                      const std::vector<double>& speed);
+// that takes it), and list the boundary pairs. Any cut gives the same sums.
+SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, const std::vector<double>& speed);
 
 }  // namespace triax::dem

@@ -217,6 +217,7 @@ void System::rebuild_neighbours() {
       if (gap < skin_) list.push_back(static_cast<std::int32_t>(p));
     }
     wall_candidate_stiffness_[w].resize(list.size());
+    wall_candidate_force_[w].resize(list.size());
     for (std::size_t c = 0; c < list.size(); ++c) wall_candidate_stiffness_[w][c] = wall_contact_stiffness(list[c]);
   }
   plan_ = SharePlan{};  // the work per particle has changed (the threads' speeds stay)
@@ -436,46 +437,47 @@ void System::sum_pair_forces(int s) {
   evaluate.flush();
 }
 
-void System::measure_wall_forces() {
-  // Walls in order and particles ascending: a fixed summation order for the
-  // wall totals. Each candidate's force is kept for apply_wall_forces
-  // (kNotTouching where it does not touch).
+void System::wall_forces_on(std::int64_t first, std::int64_t last) {
+  // Walls in order, so a particle touching two walls adds them in one order.
+  // Each candidate's force is kept for total_wall_forces (kNotTouching where
+  // it does not touch).
   for (int w = 0; w < kWallCount; ++w) {
-    double total = 0.0, k_total = 0.0;
-    int count = 0;
+    const int a = wall_axis(w);
+    const double s = wall_inward_sign(w);
     const std::vector<std::int32_t>& list = wall_candidates_[w];
     const std::vector<double>& stiffness = wall_candidate_stiffness_[w];
     std::vector<double>& forces = wall_candidate_force_[w];
-    forces.resize(list.size());
-    for (std::size_t c = 0; c < list.size(); ++c) {
+    // The candidates are ascending: this share's are one run.
+    const auto begin = std::lower_bound(list.begin(), list.end(), first);
+    const auto end = std::lower_bound(begin, list.end(), last);
+    for (auto c = static_cast<std::size_t>(begin - list.begin()); c < static_cast<std::size_t>(end - list.begin()); ++c) {
       const std::int32_t p = list[c];
       const double overlap = wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
       forces[c] = kNotTouching;
       if (overlap <= 0.0) continue;
-      const double kn = stiffness[c];
-      forces[c] = normal_force(kn, overlap);
+      forces[c] = normal_force(stiffness[c], overlap);
+      force_[p][a] += s * forces[c];
+    }
+  }
+}
+
+void System::total_wall_forces() {
+  // Walls in order and candidates ascending: a fixed summation order for
+  // the totals, whatever the shares.
+  for (int w = 0; w < kWallCount; ++w) {
+    double total = 0.0, k_total = 0.0;
+    int count = 0;
+    const std::vector<double>& stiffness = wall_candidate_stiffness_[w];
+    const std::vector<double>& forces = wall_candidate_force_[w];
+    for (std::size_t c = 0; c < forces.size(); ++c) {
+      if (forces[c] == kNotTouching) continue;
       total += forces[c];
-      k_total += kn;
+      k_total += stiffness[c];
       ++count;
     }
     walls_.normal_force[w] = total;
     walls_.contact_stiffness[w] = k_total;
     walls_.contact_count[w] = count;
-  }
-}
-
-void System::apply_wall_forces(std::int64_t first, std::int64_t last) {
-  // Walls in order, so a particle touching two walls adds them in one order.
-  for (int w = 0; w < kWallCount; ++w) {
-    const int a = wall_axis(w);
-    const double s = wall_inward_sign(w);
-    const std::vector<std::int32_t>& list = wall_candidates_[w];
-    const std::vector<double>& forces = wall_candidate_force_[w];
-    // The candidates are ascending: this share's are one run.
-    const auto begin = std::lower_bound(list.begin(), list.end(), first);
-    const auto end = std::lower_bound(begin, list.end(), last);
-    for (auto c = static_cast<std::size_t>(begin - list.begin()); c < static_cast<std::size_t>(end - list.begin()); ++c)
-      if (forces[c] != kNotTouching) force_[list[c]][a] += s * forces[c];
   }
 }
 
@@ -500,9 +502,7 @@ double System::integrate(std::int64_t first, std::int64_t last) {
 
 void System::plan_shares_for(int threads) {
   if (thread_speed_.size() != static_cast<std::size_t>(threads)) thread_speed_.assign(threads, 1.0);
-  std::int64_t wall_candidates = 0;
-  for (const auto& list : wall_candidates_) wall_candidates += static_cast<std::int64_t>(list.size());
-  plan_ = plan_shares(contacts_, static_cast<std::int64_t>(particles_.size()), wall_candidates, thread_speed_);
+  plan_ = plan_shares(contacts_, static_cast<std::int64_t>(particles_.size()), thread_speed_);
   boundary_load_.resize(plan_.boundary_pairs.size());
   clock_.assign(threads, ThreadClock{});
   steps_since_balance_ = 0;
@@ -543,21 +543,23 @@ void System::advance_particles() {
   double max_speed2 = 0.0;
   bool whole_team = true;
   // One team per step and one barrier (share_plan.hpp). Before it, the
-  // threads evaluate the boundary pairs in parts of equal work, the last
-  // also the walls' totals; after it, each thread sums the pairs of its
-  // share, adds the walls and moves it. A smaller team than asked for takes
-  // every team-th share; nothing depends on the split.
+  // threads evaluate the boundary pairs in parts of equal work; after it,
+  // each thread sums the pairs of its share, adds the walls' forces on it
+  // and moves it. The walls' totals are summed after the team, from each
+  // candidate's kept force: no thread reads another share's particles for
+  // the walls (on two cores that cost more than the walls themselves).
+  // A smaller team than asked for takes every team-th share; nothing
+  // depends on the split.
 #pragma omp parallel num_threads(threads) reduction(max : max_speed2)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    if (t == (threads - 1) % team) measure_wall_forces();
     for (int s = t; s < threads; s += team)
       evaluate_boundary_pairs<Frictionless>(plan_.first_early_slot[s], plan_.first_early_slot[s + 1]);
 #pragma omp barrier
     const double resumes = threads > 1 ? omp_get_wtime() : 0.0;
     for (int s = t; s < threads; s += team) {
       sum_pair_forces<Frictionless>(s);
-      apply_wall_forces(share[s], share[s + 1]);
+      wall_forces_on(share[s], share[s + 1]);
       max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));
       if (touch_filter_ != nullptr) pack_spheres(share[s], share[s + 1]);
     }
@@ -568,6 +570,7 @@ void System::advance_particles() {
       clock_[t].busy += omp_get_wtime() - resumes;
     }
   }
+  total_wall_forces();
   max_speed_ = std::sqrt(max_speed2);
   particle_travel_ += max_speed_ * dt_;
   if (threads > 1 && whole_team && ++steps_since_balance_ == kBalanceWindow) rebalance_shares();

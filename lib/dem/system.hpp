@@ -131,8 +131,9 @@ class System {
   // Share s's force and torque sums: kept boundary results, then its pairs.
   template <bool Frictionless>
   void sum_pair_forces(int s);
-  void measure_wall_forces();  // the walls' totals and each candidate's force
-  void apply_wall_forces(std::int64_t first, std::int64_t last);
+  // The wall forces on particles [first, last), each candidate's kept.
+  void wall_forces_on(std::int64_t first, std::int64_t last);
+  void total_wall_forces();  // the walls' totals, from the kept forces
   template <bool Frictionless>
   double integrate(std::int64_t first, std::int64_t last);  // returns max |v|^2
   void update_servos();

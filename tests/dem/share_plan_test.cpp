@@ -70,11 +70,11 @@ TEST(SharePlan, ListsEveryCrossingPairOnceInSummationOrder) {
   const ContactList c = random_contacts(n, 40, 3);
   for (const std::vector<double>& speed :
        {std::vector<double>{1.0}, {1.0, 1.0}, {1.0, 1.0, 1.0}, {0.6, 1.4}, {1.0, 0.2, 1.0, 3.0, 1.0, 1.0, 1.0, 0.9}}) {
-    const SharePlan plan = plan_shares(c, n, 500, speed);
+    const SharePlan plan = plan_shares(c, n, speed);
     ASSERT_EQ(plan.shares(), static_cast<int>(speed.size()));
     expect_consistent(c, plan, n);
   }
-  EXPECT_TRUE(plan_shares(c, n, 500, {1.0}).boundary_pairs.empty());
+  EXPECT_TRUE(plan_shares(c, n, {1.0}).boundary_pairs.empty());
 }
 
 TEST(SharePlan, WorkFollowsTheThreadsSpeeds) {
@@ -83,7 +83,7 @@ TEST(SharePlan, WorkFollowsTheThreadsSpeeds) {
   // A thread three times as fast takes about three times the work (share
   // 0's boundary pairs, which its work after the barrier leaves out,
   // counted as its own).
-  const SharePlan plan = plan_shares(c, n, 0, {1.0, 3.0});
+  const SharePlan plan = plan_shares(c, n, {1.0, 3.0});
   const double early = static_cast<double>(StepWork::own_pair) * static_cast<double>(plan.boundary_pairs.size());
   const double ratio = static_cast<double>(plan.work[1]) / (static_cast<double>(plan.work[0]) + early);
   EXPECT_NEAR(ratio, 3.0, 0.01);
@@ -91,7 +91,7 @@ TEST(SharePlan, WorkFollowsTheThreadsSpeeds) {
 
 TEST(SharePlan, MoreSharesThanParticlesLeavesSomeEmpty) {
   const ContactList c = random_contacts(3, 3, 5);
-  const SharePlan plan = plan_shares(c, 3, 0, std::vector<double>(8, 1.0));
+  const SharePlan plan = plan_shares(c, 3, std::vector<double>(8, 1.0));
   expect_consistent(c, plan, 3);
 }
 
