@@ -1,9 +1,12 @@
 #include "protocols/throughput_benchmark.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <exception>
 
 #include "core/input_error.hpp"
 #include "dem/measurements.hpp"
@@ -170,10 +173,21 @@ void measure_contacts(const dem::System& system, ThroughputResult& out) {
       time_one_search(system, 2.0 * r_max + system.numerics().neighbour_skin * r_min);
 }
 
+void hold_at(dem::System& system, double pressure) {
+  for (auto& c : system.walls().control) c = dem::WallControl{true, pressure, 0.5, 1e-3 * r_min_of(system) / system.timestep()};
+}
+
+ShearSettings shear_settings(double pressure, double strain_rate) {
+  ShearSettings settings;
+  settings.confining_pressure = pressure;
+  settings.strain_rate = strain_rate;
+  return settings;
+}
+
 }  // namespace
 
 ThroughputResult time_stepping(dem::System& system, std::uint64_t steps, double pressure) {
-  for (auto& c : system.walls().control) c = dem::WallControl{true, pressure, 0.5, 1e-3 * r_min_of(system) / system.timestep()};
+  hold_at(system, pressure);
   ThroughputResult out = timed(steps, [&] { system.run(steps); }, system, [&] { return system.neighbour_rebuilds(); });
   measure_contacts(system, out);
   return out;
@@ -181,9 +195,7 @@ ThroughputResult time_stepping(dem::System& system, std::uint64_t steps, double 
 
 ThroughputResult time_shear(const dem::SystemState& start, std::uint64_t steps, double pressure,
                             double strain_rate, dem::SystemState& end) {
-  ShearSettings settings;
-  settings.confining_pressure = pressure;
-  settings.strain_rate = strain_rate;
+  const ShearSettings settings = shear_settings(pressure, strain_rate);
   ShearProtocol shear(start, settings);
   if (shear.total_steps() < steps)
     throw InputError("--steps = " + std::to_string(steps) + " is more than the shear to " +
@@ -194,6 +206,41 @@ ThroughputResult time_shear(const dem::SystemState& start, std::uint64_t steps, 
   measure_contacts(shear.system(), out);
   end = shear.system().state();
   return out;
+}
+
+double independent_copies_rate(const dem::SystemState& start, std::uint64_t steps, double pressure,
+                               std::optional<double> shear_strain_rate, int copies) {
+  std::exception_ptr failure;
+  double seconds = 0.0;
+#pragma omp parallel num_threads(copies)
+  {
+    omp_set_num_threads(1);  // each copy steps on its own thread alone
+    std::optional<dem::System> system;
+    std::optional<ShearProtocol> shear;
+    try {
+      if (shear_strain_rate) {
+        shear.emplace(start, shear_settings(pressure, *shear_strain_rate));
+      } else {
+        system.emplace(start);
+        hold_at(*system, pressure);
+      }
+    } catch (...) {
+#pragma omp critical
+      failure = std::current_exception();
+    }
+    std::chrono::steady_clock::time_point begin;
+#pragma omp barrier
+#pragma omp master
+    begin = std::chrono::steady_clock::now();
+    if (shear) shear->advance(steps);
+    if (system) system->run(steps);
+#pragma omp barrier
+#pragma omp master
+    seconds = seconds_since(begin);
+  }
+  if (failure) std::rethrow_exception(failure);
+  return static_cast<double>(copies) * static_cast<double>(start.particles.size()) * static_cast<double>(steps) /
+         seconds;
 }
 
 }  // namespace triax::protocols

@@ -66,4 +66,15 @@ ThroughputResult time_stepping(dem::System& system, std::uint64_t steps, double 
 ThroughputResult time_shear(const dem::SystemState& start, std::uint64_t steps, double pressure,
                             double strain_rate, dem::SystemState& end);
 
+// The same work as `copies` independent one-thread runs at once: each of
+// `copies` threads of this process steps its own copy of `start`, made by
+// that thread, `steps` times (held at rest by servo walls at `pressure`
+// as time_stepping does, or, given a strain rate, sheared as time_shear
+// does); their summed particle-steps/s. A run on that many threads over
+// this is its efficiency with what the machine limits (shared caches and
+// memory, a VM's slow phases) taken out: the ceiling of that many cores
+// for this work, here and now.
+double independent_copies_rate(const dem::SystemState& start, std::uint64_t steps, double pressure,
+                               std::optional<double> shear_strain_rate, int copies);
+
 }  // namespace triax::protocols

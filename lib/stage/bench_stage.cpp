@@ -86,13 +86,19 @@ int run_bench_stage(const BenchOptions& options) {
   dem::System system(ps, walls, stepped, numerics);
   std::printf("box: %.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", walls.position[0], walls.position[1], walls.position[2],
               walls.position[3], walls.position[4], walls.position[5]);
+  const dem::SystemState start = system.state();
   dem::SystemState end;
-  const auto r = shear ? protocols::time_shear(system.state(), options.steps, pressure, rate, end)
+  const auto r = shear ? protocols::time_shear(start, options.steps, pressure, rate, end)
                        : protocols::time_stepping(system, options.steps, pressure);
   if (!shear) end = system.state();
 
   rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
+  getrusage(RUSAGE_SELF, &usage);  // before the copies below, which hold a system each
+  const double independent =
+      options.against_independent_copies
+          ? protocols::independent_copies_rate(start, options.steps, pressure,
+                                               shear ? std::optional<double>(rate) : std::nullopt, used)
+          : 0.0;
   std::printf("case: %s\n", options.import_csv && !pack && !shear ? "import" : options.case_name.c_str());
   if (options.import_csv)
     std::printf("spheres: %s\n", options.import_csv->c_str());
@@ -111,6 +117,10 @@ int run_bench_stage(const BenchOptions& options) {
   std::printf("renumberings: %llu\n", static_cast<unsigned long long>(r.renumberings));
   std::printf("mean_wall_stress_kpa: %.3f\nunbalanced_force_ratio: %.3e\n", r.mean_wall_stress / 1e3,
               r.unbalanced_ratio);
+  if (options.against_independent_copies)
+    std::printf("independent_copies: %d\nindependent_copies_particle_steps_per_second: %.6e\n"
+                "threads_over_independent_copies: %.3f\n",
+                used, independent, r.particle_steps_per_second / independent);
   std::printf("peak_memory_mib: %.1f\nstate_hash: %s\nparticle_steps_per_second: %.6e\n",
               static_cast<double>(usage.ru_maxrss) / 1024.0, core::hex(io::motion_state_hash(end.particles)).c_str(),
               r.particle_steps_per_second);

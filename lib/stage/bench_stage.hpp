@@ -22,6 +22,7 @@ struct BenchOptions {
   double pressure_kpa = 100.0;        // --pressure-kpa: packing and holding
   std::optional<std::string> config_path, import_csv, export_csv, box;  // --config, --import-csv, --export-csv, --box
   bool keep_file_order = false;       // --keep-file-order (with --import-csv)
+  bool against_independent_copies = false;  // --against-independent-copies
   std::vector<std::string> sets;      // --set KEY=VALUE (material.*, numerics.*)
 };
 

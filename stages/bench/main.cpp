@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   app.add_flag("--keep-file-order", o.keep_file_order,
                "with --import-csv: step the spheres in the file's order, not renumbered along a Z-order curve as "
                "triax-pack does (to measure what the order costs)");
+  app.add_flag("--against-independent-copies", o.against_independent_copies,
+               "then time as many independent one-thread copies of the same work as there are threads, all at "
+               "once in this process, and print the run's rate over theirs: its efficiency against this "
+               "machine's ceiling at this moment");
   app.add_option("--config", o.config_path, "YAML configuration (material.*, numerics.*)");
   app.add_option("--set", o.sets, "KEY=VALUE override, repeatable");
   return triax::stage::parse_and_run(app, argc, argv, [&] {

@@ -1,11 +1,12 @@
 // triax-bench (lib/stage/bench_stage): the same state on 1 and 2 threads
-// in every case, an import in any row order steps to the same state, and
-// bad options.
+// in every case, an import in any row order steps to the same state, the
+// independent copies beside a run, and bad options.
 #include "stage/bench_stage.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -122,6 +123,28 @@ TEST(BenchStage, ThePackAndShearCasesStepToTheSameStateOnTwoThreads) {
     if (name == "shear") {
       EXPECT_EQ(value_of(one, "strain_rate_per_s"), "1") << "Table 4 at 100 kPa";
     }
+  }
+}
+
+// The ceiling beside the run: as many one-thread copies as threads, timed
+// after the run, which they leave as it was.
+TEST(BenchStage, IndependentCopiesAreTimedAfterTheRunAndLeaveItAlone) {
+  const dem::ScopedParallelMinimum threaded(0);
+  for (const std::string name : {"binary", "shear"}) {
+    BenchOptions o = small_case();
+    o.case_name = name;
+    o.threads = 2;
+    const std::string plain = bench_output(o);
+    o.against_independent_copies = true;
+    const std::string with = bench_output(o);
+    EXPECT_EQ(value_of(with, "state_hash"), value_of(plain, "state_hash")) << name;
+    EXPECT_EQ(value_of(plain, "independent_copies"), "") << "only when asked";
+    EXPECT_EQ(value_of(with, "independent_copies"), "2");
+    const double copies = std::stod(value_of(with, "independent_copies_particle_steps_per_second"));
+    const double run = std::stod(value_of(with, "particle_steps_per_second"));
+    EXPECT_GT(copies, 0.0);
+    EXPECT_TRUE(std::isfinite(copies));
+    EXPECT_NEAR(std::stod(value_of(with, "threads_over_independent_copies")), run / copies, 1e-3 * run / copies + 5e-4);
   }
 }
 
