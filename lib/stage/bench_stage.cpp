@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "core/hash.hpp"
@@ -86,9 +87,12 @@ int run_bench_stage(const BenchOptions& options) {
   dem::System system(ps, walls, stepped, numerics);
   std::printf("box: %.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", walls.position[0], walls.position[1], walls.position[2],
               walls.position[3], walls.position[4], walls.position[5]);
-  const dem::SystemState start = system.state();
+  // The start is kept only where it is needed: a copy would count in the
+  // peak memory.
+  std::optional<dem::SystemState> start;
+  if (shear || options.against_independent_copies) start = system.state();
   dem::SystemState end;
-  const auto r = shear ? protocols::time_shear(start, options.steps, pressure, rate, end)
+  const auto r = shear ? protocols::time_shear(*start, options.steps, pressure, rate, end)
                        : protocols::time_stepping(system, options.steps, pressure);
   if (!shear) end = system.state();
 
@@ -96,7 +100,7 @@ int run_bench_stage(const BenchOptions& options) {
   getrusage(RUSAGE_SELF, &usage);  // before the copies below, which hold a system each
   const double independent =
       options.against_independent_copies
-          ? protocols::independent_copies_rate(start, options.steps, pressure,
+          ? protocols::independent_copies_rate(*start, options.steps, pressure,
                                                shear ? std::optional<double>(rate) : std::nullopt, used)
           : 0.0;
   std::printf("case: %s\n", options.import_csv && !pack && !shear ? "import" : options.case_name.c_str());
