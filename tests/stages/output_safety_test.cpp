@@ -3,6 +3,7 @@
 // discards an interrupted run's checkpoint (--fresh does, on purpose), and
 // an unwritable output directory is refused before the first step.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -24,8 +25,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Per process (ctest -j runs each test in a process of its own, and two
+// of them making the shared input in one folder raced: one removed it while
+// the other wrote), removed when the process ends.
+const fs::path& process_dir() {
+  struct Owned {
+    fs::path path = fs::path(::testing::TempDir()) / ("output_safety_test." + std::to_string(::getpid()));
+    ~Owned() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  };
+  static const Owned dir;
+  return dir.path;
+}
+
 fs::path test_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "output_safety_test" / name;
+  const fs::path dir = process_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
