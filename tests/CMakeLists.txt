@@ -34,6 +34,7 @@ triax_test(dem_test LIBS triax_dem SOURCES
   dem/space_order_test.cpp
   dem/touch_filter_test.cpp
   dem/input_validation_test.cpp
+  dem/integration_test.cpp
 )
 
 # The analysis tests use the protocols to make packings.

@@ -14,7 +14,10 @@ namespace triax::dem {
 void damped_update(double* v, double* x, const double* f, const double* scale, double alpha, double dt,
                    std::int64_t first, std::int64_t last);
 
-// The largest |v|^2 of particles [first, last), v three components each.
-double max_squared_speed(const double* v, std::int64_t first, std::int64_t last);
+// damped_update of particles [first, last) (components 3 first to 3 last),
+// returning their largest |v|^2 after it (v_x^2 + v_y^2 + v_z^2, in that
+// order), read in the same pass.
+double damped_update_fastest(double* v, double* x, const double* f, const double* scale, double alpha, double dt,
+                             std::int64_t first, std::int64_t last);
 
 }  // namespace triax::dem

@@ -491,13 +491,14 @@ void System::pack_spheres(std::int64_t first, std::int64_t last) {
 template <bool Frictionless>
 double System::integrate(std::int64_t first, std::int64_t last) {
   // Component by component over flat arrays (integration.hpp).
-  damped_update(particles_.velocity.data()->data(), particles_.position.data()->data(), force_.data()->data(),
-                translation_scale_.data(), material_.damping, dt_, 3 * first, 3 * last);
+  const double fastest =
+      damped_update_fastest(particles_.velocity.data()->data(), particles_.position.data()->data(),
+                            force_.data()->data(), translation_scale_.data(), material_.damping, dt_, first, last);
   // Without friction the torque is zero and leaves the spin as it is.
   if constexpr (!Frictionless)
     damped_update(particles_.angular_velocity.data()->data(), nullptr, torque_.data()->data(),
                   rotation_scale_.data(), material_.damping, dt_, 3 * first, 3 * last);
-  return max_squared_speed(particles_.velocity.data()->data(), first, last);
+  return fastest;
 }
 
 void System::plan_shares_for(int threads) {
