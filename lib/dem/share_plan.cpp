@@ -66,11 +66,33 @@ SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, 
     while (e < plan.incoming.size() && share_of[plan.incoming[e].particle] == s) ++e;
   }
   plan.first_incoming[count] = static_cast<std::int64_t>(e);
+  plan.incoming_of_slot.assign(plan.boundary_pairs.size(), 0);
+  for (std::size_t place = 0; place < plan.incoming.size(); ++place)
+    plan.incoming_of_slot[plan.incoming[place].slot] = static_cast<std::int32_t>(place);
 
   // The early parts: equal numbers of slots.
   const auto slots = static_cast<std::int64_t>(plan.boundary_pairs.size());
   plan.first_early_slot.assign(static_cast<std::size_t>(count) + 1, slots);
   for (int s = 0; s < count; ++s) plan.first_early_slot[s] = slots * s / count;
+
+  // The ghosts: every particle of a boundary pair, once, ascending.
+  constexpr std::int32_t kUnread = -1, kRead = -2;
+  std::vector<std::int32_t> place(static_cast<std::size_t>(particle_count), kUnread);
+  for (const std::int64_t k : plan.boundary_pairs) place[pairs[k].i] = place[pairs[k].j] = kRead;
+  plan.first_ghost.assign(static_cast<std::size_t>(count) + 1, 0);
+  for (int s = 0; s < count; ++s) {
+    plan.first_ghost[s] = static_cast<std::int64_t>(plan.ghost_particle.size());
+    for (std::int64_t p = first[s]; p < first[s + 1]; ++p)
+      if (place[p] == kRead) {
+        place[p] = static_cast<std::int32_t>(plan.ghost_particle.size());
+        plan.ghost_particle.push_back(static_cast<std::int32_t>(p));
+      }
+  }
+  plan.first_ghost[count] = static_cast<std::int64_t>(plan.ghost_particle.size());
+  for (const std::int64_t k : plan.boundary_pairs) {
+    plan.ghost_i.push_back(place[pairs[k].i]);
+    plan.ghost_j.push_back(place[pairs[k].j]);
+  }
 
   plan.work.assign(static_cast<std::size_t>(count), 0);
   for (int s = 0; s < count; ++s) {

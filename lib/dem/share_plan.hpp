@@ -32,10 +32,21 @@ struct SharePlan {
   };
   std::vector<Incoming> incoming;
   std::vector<std::int64_t> first_incoming;
+  // Each slot's place in `incoming`: where its j-side load is written, so
+  // that the later share reads its loads in one sequential pass.
+  std::vector<std::int32_t> incoming_of_slot;
   // Before the barrier the boundary pairs are evaluated in parts of equal
   // size: part s is slots [first_early_slot[s], first_early_slot[s + 1])
   // and is taken by share s's thread.
   std::vector<std::int64_t> first_early_slot;
+  // The particles the boundary pairs read, ascending; share s's are
+  // [first_ghost[s], first_ghost[s + 1]). Each slot's i and j as places in
+  // this list: the boundary pairs are evaluated from copies of these
+  // particles (System's ghosts), written by their own share's thread, so
+  // that no thread reads the particle arrays of another share.
+  std::vector<std::int32_t> ghost_particle;
+  std::vector<std::int64_t> first_ghost;
+  std::vector<std::int32_t> ghost_i, ghost_j;  // by slot
   // Each share's work after the barrier in StepWork units (what its
   // thread's speed is measured against).
   std::vector<std::int64_t> work;

@@ -32,6 +32,9 @@ std::atomic<std::int64_t> parallel_minimum{4096};
 // one's is >= 0).
 constexpr double kNotTouching = -1.0;
 
+// An incoming load's stamp before any step has written it.
+constexpr std::uint64_t kNoStep = ~std::uint64_t{0};
+
 [[noreturn]] void refuse(const std::string& what) { throw InputError(what); }
 
 }  // namespace
@@ -245,10 +248,15 @@ class PairEvaluator {
   // `batch` is the caller's, so that this object's fields stay in
   // registers (a batch handed to the law escapes).
   PairEvaluator(const ParticleSet& ps, ContactList& c, ContactBatch& batch, double friction, double dt, Emit emit)
-      : x_(ps.position.data()),
-        v_(ps.velocity.data()),
-        w_(ps.angular_velocity.data()),
-        r_(ps.radius.data()),
+      : PairEvaluator(ps.position.data(), ps.velocity.data(), ps.angular_velocity.data(), ps.radius.data(), c, batch,
+                      friction, dt, emit) {}
+  // Particles given as arrays: visit's i and j index these.
+  PairEvaluator(const Vec3* x, const Vec3* v, const Vec3* w, const double* r, ContactList& c, ContactBatch& batch,
+                double friction, double dt, Emit emit)
+      : x_(x),
+        v_(v),
+        w_(w),
+        r_(r),
         pairs_(c.pairs().data()),
         kn_(c.normal_stiffness.data()),
         shear_(c.shear_force.data()),
@@ -356,12 +364,16 @@ class PairEvaluator {
 template <bool Frictionless>
 void System::evaluate_boundary_pairs(std::int64_t first, std::int64_t last) {
   const std::int64_t* boundary = plan_.boundary_pairs.data();
-  const Pair* pairs = contacts_.pairs().data();
   std::int64_t slot = first;
   ContactBatch batch;
-  PairEvaluator<Frictionless, BoundaryStore> evaluate(particles_, contacts_, batch, material_.friction, dt_,
-                                                      BoundaryStore{boundary, boundary_load_.data(), &slot});
-  for (std::int64_t e = first; e < last; ++e) evaluate.visit(boundary[e], pairs[boundary[e]].i, pairs[boundary[e]].j);
+  // From the ghosts: the same values as the particles', in other places.
+  PairEvaluator<Frictionless, BoundaryStore> evaluate(
+      ghost_position_.data(), ghost_velocity_.data(), ghost_spin_.data(), ghost_radius_.data(), contacts_, batch,
+      material_.friction, dt_, BoundaryStore{boundary, plan_.incoming_of_slot.data(), boundary_load_.data(), incoming_load_.data(), step_,
+                    &slot});
+  const std::int32_t* gi = plan_.ghost_i.data();
+  const std::int32_t* gj = plan_.ghost_j.data();
+  for (std::int64_t e = first; e < last; ++e) evaluate.visit(boundary[e], gi[e], gj[e]);
   evaluate.flush();
 }
 
@@ -377,12 +389,15 @@ void System::sum_pair_forces(int s) {
   const ContactList& c = contacts_;
   const std::int64_t* boundary = plan_.boundary_pairs.data();
   const PairLoad* kept = boundary_load_.data();
-  // Partners below the share first (boundary pairs of earlier shares),
+  // Partners below the share first (boundary pairs of earlier shares, read
+  // in one pass: on two core complexes a line from the other core costs
+  // three times one from this one's),
   for (std::int64_t e = plan_.first_incoming[s]; e < plan_.first_incoming[s + 1]; ++e) {
-    const SharePlan::Incoming in = plan_.incoming[e];
-    if (c.touching[boundary[in.slot]] == Touching::no) continue;
-    force[in.particle] += kept[in.slot].force_on_j;
-    if constexpr (!Frictionless) torque[in.particle] -= kept[in.slot].torque_j;
+    const IncomingLoad& in = incoming_load_[e];
+    if (in.step != step_) continue;  // not touching this step
+    const std::int32_t p = plan_.incoming[e].particle;
+    force[p] += in.force_on_j;
+    if constexpr (!Frictionless) torque[p] -= in.torque_j;
   }
   // then every pair of the share's rows in order, each summed into both of
   // its particles as soon as it is evaluated, except the share's own
@@ -501,10 +516,27 @@ double System::integrate(std::int64_t first, std::int64_t last) {
   return fastest;
 }
 
+void System::copy_ghosts(int s) {
+  for (std::int64_t g = plan_.first_ghost[s]; g < plan_.first_ghost[s + 1]; ++g) {
+    const std::int32_t p = plan_.ghost_particle[g];
+    ghost_position_[g] = particles_.position[p];
+    ghost_velocity_[g] = particles_.velocity[p];
+    ghost_spin_[g] = particles_.angular_velocity[p];
+  }
+}
+
 void System::plan_shares_for(int threads) {
   if (thread_speed_.size() != static_cast<std::size_t>(threads)) thread_speed_.assign(threads, 1.0);
   plan_ = plan_shares(contacts_, static_cast<std::int64_t>(particles_.size()), thread_speed_);
   boundary_load_.resize(plan_.boundary_pairs.size());
+  incoming_load_.assign(plan_.boundary_pairs.size(), IncomingLoad{Vec3::Zero(), Vec3::Zero(), kNoStep});
+  const std::size_t ghosts = plan_.ghost_particle.size();
+  ghost_position_.resize(ghosts);
+  ghost_velocity_.resize(ghosts);
+  ghost_spin_.resize(ghosts);
+  ghost_radius_.resize(ghosts);
+  for (std::size_t g = 0; g < ghosts; ++g) ghost_radius_[g] = particles_.radius[plan_.ghost_particle[g]];
+  for (int s = 0; s < threads; ++s) copy_ghosts(s);
   clock_.assign(threads, ThreadClock{});
   steps_since_balance_ = 0;
 }
@@ -544,11 +576,13 @@ void System::advance_particles() {
   double max_speed2 = 0.0;
   bool whole_team = true;
   // One team per step and one barrier (share_plan.hpp). Before it, the
-  // threads evaluate the boundary pairs in parts of equal work; after it,
-  // each thread sums the pairs of its share, adds the walls' forces on it
-  // and moves it. The walls' totals are summed after the team, from each
-  // candidate's kept force: no thread reads another share's particles for
-  // the walls (on two cores that cost more than the walls themselves).
+  // threads evaluate the boundary pairs, from the ghosts, in parts of
+  // equal work; after it, each thread sums the pairs of its share, adds
+  // the walls' forces on it, moves it and copies its ghosts. The walls'
+  // totals are summed after the team, from each candidate's kept force.
+  // So no thread reads another share's particle arrays: every line that
+  // crosses between cores costs, three times more where the two are on
+  // different core complexes (README, "Two threads").
   // A smaller team than asked for takes every team-th share; nothing
   // depends on the split.
 #pragma omp parallel num_threads(threads) reduction(max : max_speed2)
@@ -563,6 +597,7 @@ void System::advance_particles() {
       wall_forces_on(share[s], share[s + 1]);
       max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));
       if (touch_filter_ != nullptr) pack_spheres(share[s], share[s + 1]);
+      copy_ghosts(s);
     }
     if (team != threads) {
 #pragma omp atomic write

@@ -174,19 +174,37 @@ class System {
   };
   std::vector<ThreadClock> clock_;
   int steps_since_balance_ = 0;
-  // A boundary pair's load, kept from before the barrier to the sums.
+  // A boundary pair's load, kept from before the barrier to the sums: i's
+  // side by slot, j's side in the order j's share sums them, stamped with
+  // the step (a pair not touching this step writes none).
   struct PairLoad {
-    Vec3 force_on_j, torque_i, torque_j;  // the torque terms lever (n x f_s)
+    Vec3 force_on_j, torque_i;  // the torque terms lever (n x f_s)
   };
-  std::vector<PairLoad> boundary_load_;  // by slot of plan_.boundary_pairs
+  struct IncomingLoad {
+    Vec3 force_on_j, torque_j;
+    std::uint64_t step;
+  };
+  std::vector<PairLoad> boundary_load_;      // by slot of plan_.boundary_pairs
+  std::vector<IncomingLoad> incoming_load_;  // by place in plan_.incoming
+  // Copies of plan_.ghost_particle's state, what the boundary pairs read:
+  // each share's thread writes its own after moving them (and the plan
+  // writes all), so the threads share these compact arrays rather than
+  // scattered lines of each other's particles (README, "Two threads").
+  std::vector<Vec3> ghost_position_, ghost_velocity_, ghost_spin_;
+  std::vector<double> ghost_radius_;
+  void copy_ghosts(int s);
   // The boundary pairs' emit: stores each load in its slot.
   struct BoundaryStore {
     const std::int64_t* pairs;
+    const std::int32_t* incoming_of_slot;
     PairLoad* load;
+    IncomingLoad* incoming;
+    std::uint64_t step;
     std::int64_t* slot;
     void operator()(std::int64_t k, std::int32_t, std::int32_t, const Vec3& f, const Vec3& ti, const Vec3& tj) const {
       while (pairs[*slot] != k) ++*slot;
-      load[*slot] = PairLoad{f, ti, tj};
+      load[*slot] = PairLoad{f, ti};
+      incoming[incoming_of_slot[*slot]] = IncomingLoad{f, tj, step};
     }
   };
 

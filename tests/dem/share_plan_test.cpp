@@ -1,7 +1,8 @@
 // The cut of a step between threads: shares of work in proportion to the
 // threads' speeds, and the boundary pairs (j in a later share than i)
 // listed once each, with every share's incoming ones in the order its
-// particles sum them (particle, then partner ascending).
+// particles sum them (particle, then partner ascending), and the particles
+// those pairs read (the ghosts).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,6 +64,31 @@ void expect_consistent(const ContactList& c, const SharePlan& plan, int n) {
   EXPECT_EQ(plan.first_early_slot.front(), 0);
   EXPECT_EQ(plan.first_early_slot.back(), static_cast<std::int64_t>(crossing.size()));
   EXPECT_TRUE(std::is_sorted(plan.first_early_slot.begin(), plan.first_early_slot.end()));
+  // Each slot's place in the incoming list holds that slot.
+  ASSERT_EQ(plan.incoming_of_slot.size(), crossing.size());
+  for (std::size_t slot = 0; slot < crossing.size(); ++slot)
+    EXPECT_EQ(plan.incoming[plan.incoming_of_slot[slot]].slot, static_cast<std::int32_t>(slot));
+  // The ghosts: exactly the particles of the boundary pairs, once each,
+  // ascending, each share's in its run; every slot's i and j found there.
+  std::vector<std::int32_t> read;
+  for (const std::int64_t k : crossing) {
+    read.push_back(c.pairs()[k].i);
+    read.push_back(c.pairs()[k].j);
+  }
+  std::sort(read.begin(), read.end());
+  read.erase(std::unique(read.begin(), read.end()), read.end());
+  ASSERT_EQ(plan.ghost_particle, read);
+  ASSERT_EQ(plan.first_ghost.front(), 0);
+  ASSERT_EQ(plan.first_ghost.back(), static_cast<std::int64_t>(read.size()));
+  for (int s = 0; s < shares; ++s)
+    for (std::int64_t g = plan.first_ghost[s]; g < plan.first_ghost[s + 1]; ++g)
+      EXPECT_EQ(share_of(plan, plan.ghost_particle[g]), s);
+  ASSERT_EQ(plan.ghost_i.size(), crossing.size());
+  ASSERT_EQ(plan.ghost_j.size(), crossing.size());
+  for (std::size_t b = 0; b < crossing.size(); ++b) {
+    EXPECT_EQ(plan.ghost_particle[plan.ghost_i[b]], c.pairs()[crossing[b]].i);
+    EXPECT_EQ(plan.ghost_particle[plan.ghost_j[b]], c.pairs()[crossing[b]].j);
+  }
 }
 
 TEST(SharePlan, ListsEveryCrossingPairOnceInSummationOrder) {
