@@ -367,10 +367,11 @@ void System::evaluate_boundary_pairs(std::int64_t first, std::int64_t last) {
   std::int64_t slot = first;
   ContactBatch batch;
   // From the ghosts: the same values as the particles', in other places.
-  PairEvaluator<Frictionless, BoundaryStore> evaluate(
-      ghost_position_.data(), ghost_velocity_.data(), ghost_spin_.data(), ghost_radius_.data(), contacts_, batch,
-      material_.friction, dt_, BoundaryStore{boundary, plan_.incoming_of_slot.data(), boundary_load_.data(), incoming_load_.data(), step_,
-                    &slot});
+  const BoundaryStore store{boundary, plan_.incoming_of_slot.data(), boundary_load_.data(), incoming_load_.data(),
+                            step_, &slot};
+  PairEvaluator<Frictionless, BoundaryStore> evaluate(ghost_position_.data(), ghost_velocity_.data(),
+                                                      ghost_spin_.data(), ghost_radius_.data(), contacts_, batch,
+                                                      material_.friction, dt_, store);
   const std::int32_t* gi = plan_.ghost_i.data();
   const std::int32_t* gj = plan_.ghost_j.data();
   for (std::int64_t e = first; e < last; ++e) evaluate.visit(boundary[e], gi[e], gj[e]);
