@@ -32,7 +32,7 @@ std::atomic<std::int64_t> parallel_minimum{4096};
 // one's is >= 0).
 constexpr double kNotTouching = -1.0;
 
-// An incoming load's stamp before any step has written it.
+// A boundary load's stamp before any step has written it.
 constexpr std::uint64_t kNoStep = ~std::uint64_t{0};
 
 [[noreturn]] void refuse(const std::string& what) { throw InputError(what); }
@@ -407,9 +407,10 @@ void System::sum_pair_forces(int s) {
   const Pair* pairs = c.pairs().data();
   struct SumIntoBoth {
     Vec3 *force, *torque;
-    const ContactList* c;
+    const Pair* pairs;
     const std::int64_t* boundary;
     const PairLoad* load;
+    std::uint64_t step;
     void operator()(std::int64_t, std::int32_t i, std::int32_t j, const Vec3& f, const Vec3& ti,
                     const Vec3& tj) const {
       force[j] += f;
@@ -420,16 +421,15 @@ void System::sum_pair_forces(int s) {
       }
     }
     void kept(std::int64_t b) const {
-      const std::int64_t q = boundary[b];
-      if (c->touching[q] == Touching::no) return;
-      const std::int32_t i = c->pairs()[q].i;
+      if (load[b].step != step) return;  // not touching this step
+      const std::int32_t i = pairs[boundary[b]].i;
       force[i] -= load[b].force_on_j;
       if constexpr (!Frictionless) torque[i] -= load[b].torque_i;
     }
   };
   ContactBatch batch;
   PairEvaluator<Frictionless, SumIntoBoth> evaluate(particles_, contacts_, batch, material_.friction, dt_,
-                                                    SumIntoBoth{force, torque, &c, boundary, kept});
+                                                    SumIntoBoth{force, torque, pairs, boundary, kept, step_});
   std::int64_t k = c.first_as_i[first];
   const std::int64_t end = c.first_as_i[last];
   const std::int64_t last_boundary = plan_.first_boundary[s + 1];
@@ -529,7 +529,7 @@ void System::copy_ghosts(int s) {
 void System::plan_shares_for(int threads) {
   if (thread_speed_.size() != static_cast<std::size_t>(threads)) thread_speed_.assign(threads, 1.0);
   plan_ = plan_shares(contacts_, static_cast<std::int64_t>(particles_.size()), thread_speed_);
-  boundary_load_.resize(plan_.boundary_pairs.size());
+  boundary_load_.assign(plan_.boundary_pairs.size(), PairLoad{Vec3::Zero(), Vec3::Zero(), kNoStep});
   incoming_load_.assign(plan_.boundary_pairs.size(), IncomingLoad{Vec3::Zero(), Vec3::Zero(), kNoStep});
   const std::size_t ghosts = plan_.ghost_particle.size();
   ghost_position_.resize(ghosts);

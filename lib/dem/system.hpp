@@ -175,10 +175,12 @@ class System {
   std::vector<ThreadClock> clock_;
   int steps_since_balance_ = 0;
   // A boundary pair's load, kept from before the barrier to the sums: i's
-  // side by slot, j's side in the order j's share sums them, stamped with
-  // the step (a pair not touching this step writes none).
+  // side by slot, j's side in the order j's share sums them, each stamped
+  // with the step (a pair not touching this step writes none), so neither
+  // side reads the pair's touching flag, which the other thread may own.
   struct PairLoad {
     Vec3 force_on_j, torque_i;  // the torque terms lever (n x f_s)
+    std::uint64_t step;
   };
   struct IncomingLoad {
     Vec3 force_on_j, torque_j;
@@ -203,7 +205,7 @@ class System {
     std::int64_t* slot;
     void operator()(std::int64_t k, std::int32_t, std::int32_t, const Vec3& f, const Vec3& ti, const Vec3& tj) const {
       while (pairs[*slot] != k) ++*slot;
-      load[*slot] = PairLoad{f, ti};
+      load[*slot] = PairLoad{f, ti, step};
       incoming[incoming_of_slot[*slot]] = IncomingLoad{f, tj, step};
     }
   };
