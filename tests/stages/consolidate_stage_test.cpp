@@ -5,7 +5,6 @@
 #include "stage/fit_stage.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -27,6 +26,7 @@
 #include "stage/program.hpp"
 #include "stage/stage_run.hpp"
 #include "stage/stop_signal.hpp"
+#include "process_dir.hpp"
 
 namespace triax::stage {
 namespace {
@@ -39,18 +39,10 @@ const std::vector<double> kPressuresKpa = {10, 30, 100};
 const std::string kPressuresSet = "consolidate.pressures_kpa=[10, 30, 100]";
 constexpr double kUnbalancedLimit = 1e-4;  // the default of consolidate.unbalanced_ratio_limit
 
-// Per process (ctest -j runs each test in a process of its own, and each
-// makes its own inputs), removed when the process ends.
+// Per process, each test making its own inputs (process_dir.hpp).
 const fs::path& process_dir() {
-  struct Owned {
-    fs::path path = fs::path(::testing::TempDir()) / ("consolidate_stage_test." + std::to_string(::getpid()));
-    ~Owned() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  };
-  static const Owned dir;
-  return dir.path;
+  static const testing::ProcessDir dir("consolidate_stage_test");
+  return dir.path();
 }
 
 fs::path test_dir(const std::string& name) {

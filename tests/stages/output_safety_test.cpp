@@ -3,7 +3,6 @@
 // discards an interrupted run's checkpoint (--fresh does, on purpose), and
 // an unwritable output directory is refused before the first step.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,25 +18,17 @@
 #include "stage/shear_stage.hpp"
 #include "stage/stage_run.hpp"
 #include "stage/stop_signal.hpp"
+#include "process_dir.hpp"
 
 namespace triax::stage {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Per process (ctest -j runs each test in a process of its own, and two
-// of them making the shared input in one folder raced: one removed it while
-// the other wrote), removed when the process ends.
+// Per process, each test making its own inputs (process_dir.hpp).
 const fs::path& process_dir() {
-  struct Owned {
-    fs::path path = fs::path(::testing::TempDir()) / ("output_safety_test." + std::to_string(::getpid()));
-    ~Owned() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  };
-  static const Owned dir;
-  return dir.path;
+  static const testing::ProcessDir dir("output_safety_test");
+  return dir.path();
 }
 
 fs::path test_dir(const std::string& name) {
