@@ -89,10 +89,7 @@ SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, 
       }
   }
   plan.first_ghost[count] = static_cast<std::int64_t>(plan.ghost_particle.size());
-  for (const std::int64_t k : plan.boundary_pairs) {
-    plan.ghost_i.push_back(place[pairs[k].i]);
-    plan.ghost_j.push_back(place[pairs[k].j]);
-  }
+  for (const std::int64_t k : plan.boundary_pairs) plan.ghost_pair.push_back({place[pairs[k].i], place[pairs[k].j]});
 
   plan.work.assign(static_cast<std::size_t>(count), 0);
   for (int s = 0; s < count; ++s) {

@@ -46,7 +46,7 @@ struct SharePlan {
   // that no thread reads the particle arrays of another share.
   std::vector<std::int32_t> ghost_particle;
   std::vector<std::int64_t> first_ghost;
-  std::vector<std::int32_t> ghost_i, ghost_j;  // by slot
+  std::vector<Pair> ghost_pair;  // by slot
   // Each share's work after the barrier in StepWork units (what its
   // thread's speed is measured against).
   std::vector<std::int64_t> work;

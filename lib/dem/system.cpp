@@ -248,19 +248,21 @@ class PairEvaluator {
   // `batch` is the caller's, so that this object's fields stay in
   // registers (a batch handed to the law escapes).
   PairEvaluator(const ParticleSet& ps, ContactList& c, ContactBatch& batch, double friction, double dt, Emit emit)
-      : PairEvaluator(ps.position.data(), ps.velocity.data(), ps.angular_velocity.data(), ps.radius.data(), c, batch,
+      : PairEvaluator(ps.position.data(), ps.velocity.data(), ps.angular_velocity.data(), ps.radius.data(),
+                      c.pairs().data(), c.normal_stiffness.data(), c.shear_force.data(), c.touching.data(), batch,
                       friction, dt, emit) {}
-  // Particles given as arrays: visit's i and j index these.
-  PairEvaluator(const Vec3* x, const Vec3* v, const Vec3* w, const double* r, ContactList& c, ContactBatch& batch,
-                double friction, double dt, Emit emit)
+  // Particles and pairs given as arrays: visit's k indexes the pair arrays,
+  // its i and j the particle arrays.
+  PairEvaluator(const Vec3* x, const Vec3* v, const Vec3* w, const double* r, const Pair* pairs, const double* kn,
+                Vec3* shear, Touching* touching, ContactBatch& batch, double friction, double dt, Emit emit)
       : x_(x),
         v_(v),
         w_(w),
         r_(r),
-        pairs_(c.pairs().data()),
-        kn_(c.normal_stiffness.data()),
-        shear_(c.shear_force.data()),
-        touching_(c.touching.data()),
+        pairs_(pairs),
+        kn_(kn),
+        shear_(shear),
+        touching_(touching),
         batch_(batch),
         mu_(friction),
         dt_(dt),
@@ -363,19 +365,25 @@ class PairEvaluator {
 
 template <bool Frictionless>
 void System::evaluate_boundary_pairs(std::int64_t first, std::int64_t last) {
-  const std::int64_t* boundary = plan_.boundary_pairs.data();
-  std::int64_t slot = first;
   ContactBatch batch;
-  // From the ghosts: the same values as the particles', in other places.
-  const BoundaryStore store{boundary, plan_.incoming_of_slot.data(), boundary_load_.data(), incoming_load_.data(),
-                            step_, &slot};
-  PairEvaluator<Frictionless, BoundaryStore> evaluate(ghost_position_.data(), ghost_velocity_.data(),
-                                                      ghost_spin_.data(), ghost_radius_.data(), contacts_, batch,
-                                                      material_.friction, dt_, store);
-  const std::int32_t* gi = plan_.ghost_i.data();
-  const std::int32_t* gj = plan_.ghost_j.data();
-  for (std::int64_t e = first; e < last; ++e) evaluate.visit(boundary[e], gi[e], gj[e]);
+  // From the ghosts and the slots' own contact state: the same values as
+  // the particles' and the rows', in other places.
+  const BoundaryStore store{plan_.incoming_of_slot.data(), boundary_load_.data(), incoming_load_.data(), step_};
+  const Pair* ghost_pair = plan_.ghost_pair.data();
+  PairEvaluator<Frictionless, BoundaryStore> evaluate(
+      ghost_position_.data(), ghost_velocity_.data(), ghost_spin_.data(), ghost_radius_.data(), ghost_pair,
+      boundary_normal_stiffness_.data(), boundary_shear_force_.data(), boundary_touching_.data(), batch,
+      material_.friction, dt_, store);
+  for (std::int64_t e = first; e < last; ++e) evaluate.visit(e, ghost_pair[e].i, ghost_pair[e].j);
   evaluate.flush();
+}
+
+void System::return_boundary_history(int s) {
+  for (std::int64_t e = plan_.first_boundary[s]; e < plan_.first_boundary[s + 1]; ++e) {
+    const std::int64_t k = plan_.boundary_pairs[e];
+    contacts_.shear_force[k] = boundary_shear_force_[e];
+    contacts_.touching[k] = boundary_touching_[e];
+  }
 }
 
 template <bool Frictionless>
@@ -531,6 +539,16 @@ void System::plan_shares_for(int threads) {
   plan_ = plan_shares(contacts_, static_cast<std::int64_t>(particles_.size()), thread_speed_);
   boundary_load_.assign(plan_.boundary_pairs.size(), PairLoad{Vec3::Zero(), Vec3::Zero(), kNoStep});
   incoming_load_.assign(plan_.boundary_pairs.size(), IncomingLoad{Vec3::Zero(), Vec3::Zero(), kNoStep});
+  const std::size_t slots = plan_.boundary_pairs.size();
+  boundary_normal_stiffness_.resize(slots);
+  boundary_shear_force_.resize(slots);
+  boundary_touching_.resize(slots);
+  for (std::size_t e = 0; e < slots; ++e) {
+    const std::int64_t k = plan_.boundary_pairs[e];
+    boundary_normal_stiffness_[e] = contacts_.normal_stiffness[k];
+    boundary_shear_force_[e] = contacts_.shear_force[k];
+    boundary_touching_[e] = contacts_.touching[k];
+  }
   const std::size_t ghosts = plan_.ghost_particle.size();
   ghost_position_.resize(ghosts);
   ghost_velocity_.resize(ghosts);
@@ -594,6 +612,7 @@ void System::advance_particles() {
 #pragma omp barrier
     const double resumes = threads > 1 ? omp_get_wtime() : 0.0;
     for (int s = t; s < threads; s += team) {
+      return_boundary_history(s);
       sum_pair_forces<Frictionless>(s);
       wall_forces_on(share[s], share[s + 1]);
       max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));

@@ -195,18 +195,26 @@ class System {
   std::vector<Vec3> ghost_position_, ghost_velocity_, ghost_spin_;
   std::vector<double> ghost_radius_;
   void copy_ghosts(int s);
+  // The boundary pairs' contact state by slot, what they read and write
+  // before the barrier: copied from contacts_ by the plan, and back into
+  // each share's rows by its own thread after the barrier
+  // (return_boundary_history). So no thread writes into another share's
+  // rows, where one line holds the touching flags of 64 pairs and the
+  // shear forces of 2 or 3.
+  std::vector<double> boundary_normal_stiffness_;
+  std::vector<Vec3> boundary_shear_force_;
+  std::vector<Touching> boundary_touching_;
+  void return_boundary_history(int s);
   // The boundary pairs' emit: stores each load in its slot.
   struct BoundaryStore {
-    const std::int64_t* pairs;
     const std::int32_t* incoming_of_slot;
     PairLoad* load;
     IncomingLoad* incoming;
     std::uint64_t step;
-    std::int64_t* slot;
-    void operator()(std::int64_t k, std::int32_t, std::int32_t, const Vec3& f, const Vec3& ti, const Vec3& tj) const {
-      while (pairs[*slot] != k) ++*slot;
-      load[*slot] = PairLoad{f, ti, step};
-      incoming[incoming_of_slot[*slot]] = IncomingLoad{f, tj, step};
+    void operator()(std::int64_t slot, std::int32_t, std::int32_t, const Vec3& f, const Vec3& ti,
+                    const Vec3& tj) const {
+      load[slot] = PairLoad{f, ti, step};
+      incoming[incoming_of_slot[slot]] = IncomingLoad{f, tj, step};
     }
   };
 

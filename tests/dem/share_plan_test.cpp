@@ -83,11 +83,10 @@ void expect_consistent(const ContactList& c, const SharePlan& plan, int n) {
   for (int s = 0; s < shares; ++s)
     for (std::int64_t g = plan.first_ghost[s]; g < plan.first_ghost[s + 1]; ++g)
       EXPECT_EQ(share_of(plan, plan.ghost_particle[g]), s);
-  ASSERT_EQ(plan.ghost_i.size(), crossing.size());
-  ASSERT_EQ(plan.ghost_j.size(), crossing.size());
+  ASSERT_EQ(plan.ghost_pair.size(), crossing.size());
   for (std::size_t b = 0; b < crossing.size(); ++b) {
-    EXPECT_EQ(plan.ghost_particle[plan.ghost_i[b]], c.pairs()[crossing[b]].i);
-    EXPECT_EQ(plan.ghost_particle[plan.ghost_j[b]], c.pairs()[crossing[b]].j);
+    EXPECT_EQ(plan.ghost_particle[plan.ghost_pair[b].i], c.pairs()[crossing[b]].i);
+    EXPECT_EQ(plan.ghost_particle[plan.ghost_pair[b].j], c.pairs()[crossing[b]].j);
   }
 }
 
