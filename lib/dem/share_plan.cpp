@@ -66,14 +66,6 @@ SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, 
     while (e < plan.incoming.size() && share_of[plan.incoming[e].particle] == s) ++e;
   }
   plan.first_incoming[count] = static_cast<std::int64_t>(e);
-  plan.incoming_of_slot.assign(plan.boundary_pairs.size(), 0);
-  for (std::size_t place = 0; place < plan.incoming.size(); ++place)
-    plan.incoming_of_slot[plan.incoming[place].slot] = static_cast<std::int32_t>(place);
-
-  // The early parts: equal numbers of slots.
-  const auto slots = static_cast<std::int64_t>(plan.boundary_pairs.size());
-  plan.first_early_slot.assign(static_cast<std::size_t>(count) + 1, slots);
-  for (int s = 0; s < count; ++s) plan.first_early_slot[s] = slots * s / count;
 
   // The ghosts: every particle of a boundary pair, once, ascending.
   constexpr std::int32_t kUnread = -1, kRead = -2;
@@ -94,7 +86,7 @@ SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, 
   plan.work.assign(static_cast<std::size_t>(count), 0);
   for (int s = 0; s < count; ++s) {
     for (std::int64_t p = first[s]; p < first[s + 1]; ++p) plan.work[s] += particle_work(contacts, p);
-    plan.work[s] -= StepWork::own_pair * (plan.first_boundary[s + 1] - plan.first_boundary[s]);
+    plan.work[s] += StepWork::own_pair * (plan.first_incoming[s + 1] - plan.first_incoming[s]);
   }
   return plan;
 }

@@ -4,10 +4,12 @@
 // is in the share and sums each pair's force into both particles as soon as
 // it is computed, in pair order, which for every particle is its partners
 // in ascending order: the same sums, bit for bit, whatever the cut. A pair
-// whose j lies in a later share (a boundary pair) is evaluated before the
-// step's barrier and its result kept: the later share adds it to j first
-// (its partners below the share come before any of its own), and the
-// earlier share adds it to i in its place in the row.
+// whose j lies in a later share (a boundary pair) is evaluated by both
+// shares' threads, from copies of its particles (the ghosts), each keeping
+// its own copy of its contact state: the later share adds it to j first
+// (its partners below the share come before any of its own), the earlier
+// one to i in its place in the row. The same inputs give both the same
+// bits, so the threads need not wait for each other within a step.
 #include <cstdint>
 #include <vector>
 
@@ -32,13 +34,6 @@ struct SharePlan {
   };
   std::vector<Incoming> incoming;
   std::vector<std::int64_t> first_incoming;
-  // Each slot's place in `incoming`: where its j-side load is written, so
-  // that the later share reads its loads in one sequential pass.
-  std::vector<std::int32_t> incoming_of_slot;
-  // Before the barrier the boundary pairs are evaluated in parts of equal
-  // size: part s is slots [first_early_slot[s], first_early_slot[s + 1])
-  // and is taken by share s's thread.
-  std::vector<std::int64_t> first_early_slot;
   // The particles the boundary pairs read, ascending; share s's are
   // [first_ghost[s], first_ghost[s + 1]). Each slot's i and j as places in
   // this list: the boundary pairs are evaluated from copies of these
@@ -47,8 +42,8 @@ struct SharePlan {
   std::vector<std::int32_t> ghost_particle;
   std::vector<std::int64_t> first_ghost;
   std::vector<Pair> ghost_pair;  // by slot
-  // Each share's work after the barrier in StepWork units (what its
-  // thread's speed is measured against).
+  // Each share's work in StepWork units, its incoming boundary pairs
+  // included (what its thread's speed is measured against).
   std::vector<std::int64_t> work;
 
   int shares() const { return static_cast<int>(first_particle.size()) - 1; }

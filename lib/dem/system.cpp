@@ -355,8 +355,11 @@ class PairEvaluator {
   ContactBatch& batch_;
   double mu_, dt_;
   Emit emit_;
-  // Kept slots waiting with the batch.
-  static constexpr int kKeptCapacity = 16;
+  // Kept slots waiting with the batch: twice the batch's lanes, so that
+  // where the boundary pairs are dense (a row of 3 pairs holds 1 or 2)
+  // they rarely flush a batch before it is full. 16 cost 5 % of the rows'
+  // time with two shares on one core (binary 20k).
+  static constexpr int kKeptCapacity = 2 * ContactBatch::kCapacity;
   int kept_count_ = 0;
   std::int64_t kept_slot_[kKeptCapacity];
 };
@@ -364,25 +367,57 @@ class PairEvaluator {
 }  // namespace
 
 template <bool Frictionless>
-void System::evaluate_boundary_pairs(std::int64_t first, std::int64_t last) {
+void System::evaluate_outgoing(int s) {
+  // The emit: each load kept in its slot.
+  struct KeepBySlot {
+    PairLoad* load;
+    std::uint64_t step;
+    void operator()(std::int64_t slot, std::int32_t, std::int32_t, const Vec3& f, const Vec3& ti, const Vec3&) const {
+      load[slot] = PairLoad{f, ti, step};
+    }
+  };
+  const GhostState& g = ghosts_[ghost_buffer_];
+  GhostPairs& out = outgoing_;
   ContactBatch batch;
-  // From the ghosts and the slots' own contact state: the same values as
-  // the particles' and the rows', in other places.
-  const BoundaryStore store{plan_.incoming_of_slot.data(), boundary_load_.data(), incoming_load_.data(), step_};
-  const Pair* ghost_pair = plan_.ghost_pair.data();
-  PairEvaluator<Frictionless, BoundaryStore> evaluate(
-      ghost_position_.data(), ghost_velocity_.data(), ghost_spin_.data(), ghost_radius_.data(), ghost_pair,
-      boundary_normal_stiffness_.data(), boundary_shear_force_.data(), boundary_touching_.data(), batch,
-      material_.friction, dt_, store);
-  for (std::int64_t e = first; e < last; ++e) evaluate.visit(e, ghost_pair[e].i, ghost_pair[e].j);
+  PairEvaluator<Frictionless, KeepBySlot> evaluate(
+      g.position.data(), g.velocity.data(), g.spin.data(), ghost_radius_.data(), out.pairs.data(),
+      out.normal_stiffness.data(), out.shear_force.data(), out.touching.data(), batch, material_.friction, dt_,
+      KeepBySlot{boundary_load_.data(), step_});
+  for (std::int64_t e = plan_.first_boundary[s]; e < plan_.first_boundary[s + 1]; ++e)
+    evaluate.visit(e, out.pairs[e].i, out.pairs[e].j);
+  evaluate.flush();
+}
+
+template <bool Frictionless>
+void System::sum_incoming(int s) {
+  // The emit: into j, in the order of the places (its partners ascending).
+  struct AddToJ {
+    Vec3 *force, *torque;
+    const SharePlan::Incoming* incoming;
+    void operator()(std::int64_t place, std::int32_t, std::int32_t, const Vec3& f, const Vec3&,
+                    const Vec3& tj) const {
+      const std::int32_t j = incoming[place].particle;
+      force[j] += f;
+      if constexpr (!Frictionless) torque[j] -= tj;
+    }
+  };
+  const GhostState& g = ghosts_[ghost_buffer_];
+  GhostPairs& in = incoming_;
+  ContactBatch batch;
+  PairEvaluator<Frictionless, AddToJ> evaluate(
+      g.position.data(), g.velocity.data(), g.spin.data(), ghost_radius_.data(), in.pairs.data(),
+      in.normal_stiffness.data(), in.shear_force.data(), in.touching.data(), batch, material_.friction, dt_,
+      AddToJ{force_.data(), torque_.data(), plan_.incoming.data()});
+  for (std::int64_t e = plan_.first_incoming[s]; e < plan_.first_incoming[s + 1]; ++e)
+    evaluate.visit(e, in.pairs[e].i, in.pairs[e].j);
   evaluate.flush();
 }
 
 void System::return_boundary_history(int s) {
   for (std::int64_t e = plan_.first_boundary[s]; e < plan_.first_boundary[s + 1]; ++e) {
     const std::int64_t k = plan_.boundary_pairs[e];
-    contacts_.shear_force[k] = boundary_shear_force_[e];
-    contacts_.touching[k] = boundary_touching_[e];
+    contacts_.shear_force[k] = outgoing_.shear_force[e];
+    contacts_.touching[k] = outgoing_.touching[e];
   }
 }
 
@@ -398,20 +433,13 @@ void System::sum_pair_forces(int s) {
   const ContactList& c = contacts_;
   const std::int64_t* boundary = plan_.boundary_pairs.data();
   const PairLoad* kept = boundary_load_.data();
-  // Partners below the share first (boundary pairs of earlier shares, read
-  // in one pass: on two core complexes a line from the other core costs
-  // three times one from this one's),
-  for (std::int64_t e = plan_.first_incoming[s]; e < plan_.first_incoming[s + 1]; ++e) {
-    const IncomingLoad& in = incoming_load_[e];
-    if (in.step != step_) continue;  // not touching this step
-    const std::int32_t p = plan_.incoming[e].particle;
-    force[p] += in.force_on_j;
-    if constexpr (!Frictionless) torque[p] -= in.torque_j;
-  }
+  // The share's boundary pairs, i's side, kept for their places below;
+  evaluate_outgoing<Frictionless>(s);
+  // partners below the share first (boundary pairs of earlier shares);
+  sum_incoming<Frictionless>(s);
   // then every pair of the share's rows in order, each summed into both of
-  // its particles as soon as it is evaluated, except the share's own
-  // boundary pairs, evaluated before the barrier: their kept result goes to
-  // i in its place.
+  // its particles as soon as it is evaluated, except the boundary pairs:
+  // their kept result goes to i in its place.
   const Pair* pairs = c.pairs().data();
   struct SumIntoBoth {
     Vec3 *force, *torque;
@@ -443,11 +471,16 @@ void System::sum_pair_forces(int s) {
   const std::int64_t last_boundary = plan_.first_boundary[s + 1];
   // The pairs between two boundary pairs are one run: filtered where there
   // is a filter (touch_filter.hpp), so that the filter never reads a
-  // boundary pair's j, which the next share's thread has just moved.
+  // boundary pair's j, which the next share's thread moves. Near the
+  // share's end the runs are a pair or two long, and a call of the filter
+  // costs more than the pairs it could skip: runs shorter than this are
+  // visited pair by pair (the same bits; with two shares on one core,
+  // binary 20k, the rows' time went 5 % down).
+  constexpr std::int64_t kShortestFilteredRun = 32;
   for (std::int64_t b = plan_.first_boundary[s];; ++b) {
     const bool at_boundary = b < last_boundary;
     const std::int64_t run_end = at_boundary ? boundary[b] : end;
-    if (touch_filter_ == nullptr) {
+    if (touch_filter_ == nullptr || run_end - k < kShortestFilteredRun) {
       for (; k < run_end; ++k) evaluate.visit(k, pairs[k].i, pairs[k].j);
     } else {
       evaluate.for_each_passing(k, run_end, touch_filter_, packed_.data(),
@@ -525,12 +558,12 @@ double System::integrate(std::int64_t first, std::int64_t last) {
   return fastest;
 }
 
-void System::copy_ghosts(int s) {
+void System::copy_ghosts(int s, GhostState& into) {
   for (std::int64_t g = plan_.first_ghost[s]; g < plan_.first_ghost[s + 1]; ++g) {
     const std::int32_t p = plan_.ghost_particle[g];
-    ghost_position_[g] = particles_.position[p];
-    ghost_velocity_[g] = particles_.velocity[p];
-    ghost_spin_[g] = particles_.angular_velocity[p];
+    into.position[g] = particles_.position[p];
+    into.velocity[g] = particles_.velocity[p];
+    into.spin[g] = particles_.angular_velocity[p];
   }
 }
 
@@ -538,24 +571,33 @@ void System::plan_shares_for(int threads) {
   if (thread_speed_.size() != static_cast<std::size_t>(threads)) thread_speed_.assign(threads, 1.0);
   plan_ = plan_shares(contacts_, static_cast<std::int64_t>(particles_.size()), thread_speed_);
   boundary_load_.assign(plan_.boundary_pairs.size(), PairLoad{Vec3::Zero(), Vec3::Zero(), kNoStep});
-  incoming_load_.assign(plan_.boundary_pairs.size(), IncomingLoad{Vec3::Zero(), Vec3::Zero(), kNoStep});
-  const std::size_t slots = plan_.boundary_pairs.size();
-  boundary_normal_stiffness_.resize(slots);
-  boundary_shear_force_.resize(slots);
-  boundary_touching_.resize(slots);
-  for (std::size_t e = 0; e < slots; ++e) {
-    const std::int64_t k = plan_.boundary_pairs[e];
-    boundary_normal_stiffness_[e] = contacts_.normal_stiffness[k];
-    boundary_shear_force_[e] = contacts_.shear_force[k];
-    boundary_touching_[e] = contacts_.touching[k];
-  }
+  // Both sides' contact state from the rows, i's by slot and j's by place.
+  const auto copy = [&](GhostPairs& into, auto slot_at) {
+    const std::size_t count = plan_.boundary_pairs.size();
+    into.pairs.resize(count);
+    into.normal_stiffness.resize(count);
+    into.shear_force.resize(count);
+    into.touching.resize(count);
+    for (std::size_t e = 0; e < count; ++e) {
+      const std::int32_t slot = slot_at(e);
+      const std::int64_t k = plan_.boundary_pairs[slot];
+      into.pairs[e] = plan_.ghost_pair[slot];
+      into.normal_stiffness[e] = contacts_.normal_stiffness[k];
+      into.shear_force[e] = contacts_.shear_force[k];
+      into.touching[e] = contacts_.touching[k];
+    }
+  };
+  copy(outgoing_, [](std::size_t e) { return static_cast<std::int32_t>(e); });
+  copy(incoming_, [&](std::size_t e) { return plan_.incoming[e].slot; });
   const std::size_t ghosts = plan_.ghost_particle.size();
-  ghost_position_.resize(ghosts);
-  ghost_velocity_.resize(ghosts);
-  ghost_spin_.resize(ghosts);
+  for (GhostState& g : ghosts_) {
+    g.position.resize(ghosts);
+    g.velocity.resize(ghosts);
+    g.spin.resize(ghosts);
+  }
   ghost_radius_.resize(ghosts);
   for (std::size_t g = 0; g < ghosts; ++g) ghost_radius_[g] = particles_.radius[plan_.ghost_particle[g]];
-  for (int s = 0; s < threads; ++s) copy_ghosts(s);
+  for (int s = 0; s < threads; ++s) copy_ghosts(s, ghosts_[ghost_buffer_]);
   clock_.assign(threads, ThreadClock{});
   steps_since_balance_ = 0;
 }
@@ -594,38 +636,37 @@ void System::advance_particles() {
   const std::int64_t* share = plan_.first_particle.data();
   double max_speed2 = 0.0;
   bool whole_team = true;
-  // One team per step and one barrier (share_plan.hpp). Before it, the
-  // threads evaluate the boundary pairs, from the ghosts, in parts of
-  // equal work; after it, each thread sums the pairs of its share, adds
-  // the walls' forces on it, moves it and copies its ghosts. The walls'
-  // totals are summed after the team, from each candidate's kept force.
-  // So no thread reads another share's particle arrays: every line that
-  // crosses between cores costs, three times more where the two are on
-  // different core complexes (README, "Two threads").
+  // One team per step and no barrier in it (share_plan.hpp): each thread
+  // sums the pairs of its share, the boundary pairs evaluated on both sides
+  // from the ghosts, adds the walls' forces on it, moves it and writes its
+  // ghosts' next state. The walls' totals are summed after the team, from
+  // each candidate's kept force. So no thread reads another share's
+  // particle arrays, and only the ghosts cross between cores: every line
+  // that crosses costs, three times more where the two are on different
+  // core complexes (README, "Two threads").
   // A smaller team than asked for takes every team-th share; nothing
   // depends on the split.
+  GhostState& next_ghosts = ghosts_[1 - ghost_buffer_];
 #pragma omp parallel num_threads(threads) reduction(max : max_speed2)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    for (int s = t; s < threads; s += team)
-      evaluate_boundary_pairs<Frictionless>(plan_.first_early_slot[s], plan_.first_early_slot[s + 1]);
-#pragma omp barrier
-    const double resumes = threads > 1 ? omp_get_wtime() : 0.0;
+    const double starts = threads > 1 ? omp_get_wtime() : 0.0;
     for (int s = t; s < threads; s += team) {
-      return_boundary_history(s);
       sum_pair_forces<Frictionless>(s);
+      return_boundary_history(s);
       wall_forces_on(share[s], share[s + 1]);
       max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));
       if (touch_filter_ != nullptr) pack_spheres(share[s], share[s + 1]);
-      copy_ghosts(s);
+      copy_ghosts(s, next_ghosts);
     }
     if (team != threads) {
 #pragma omp atomic write
       whole_team = false;
     } else if (threads > 1) {
-      clock_[t].busy += omp_get_wtime() - resumes;
+      clock_[t].busy += omp_get_wtime() - starts;
     }
   }
+  ghost_buffer_ = 1 - ghost_buffer_;
   total_wall_forces();
   max_speed_ = std::sqrt(max_speed2);
   particle_travel_ += max_speed_ * dt_;

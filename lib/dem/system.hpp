@@ -120,17 +120,20 @@ class System {
   // At friction 0 the tangential law, the torques and the spins drop out
   // (the same bits, a fraction of the work).
   // Pair forces, then each particle's sums, wall forces and motion, in
-  // one parallel region per step; the parts below work on ranges of pairs
-  // or particles.
+  // one parallel region per step; the parts below work on a share of the
+  // particles (share_plan.hpp).
   template <bool Frictionless>
   void advance_particles();
-  // Boundary pairs [first_slot, last_slot) of plan_, their results kept in
-  // boundary_load_.
-  template <bool Frictionless>
-  void evaluate_boundary_pairs(std::int64_t first_slot, std::int64_t last_slot);
-  // Share s's force and torque sums: kept boundary results, then its pairs.
+  // Share s's force and torque sums: its boundary pairs (both sides), then
+  // its rows.
   template <bool Frictionless>
   void sum_pair_forces(int s);
+  // The boundary pairs of share s's rows, i's side: loads kept by slot.
+  template <bool Frictionless>
+  void evaluate_outgoing(int s);
+  // The boundary pairs whose j is in share s, j's side, summed into j.
+  template <bool Frictionless>
+  void sum_incoming(int s);
   // The wall forces on particles [first, last), each candidate's kept.
   void wall_forces_on(std::int64_t first, std::int64_t last);
   void total_wall_forces();  // the walls' totals, from the kept forces
@@ -170,53 +173,52 @@ class System {
   void rebalance_shares();
   std::vector<double> thread_speed_;  // relative; 1 until measured
   struct alignas(64) ThreadClock {
-    double busy = 0.0;  // s after the barrier, since the plan or the last rebalance
+    double busy = 0.0;  // s in the team, since the plan or the last rebalance
   };
   std::vector<ThreadClock> clock_;
   int steps_since_balance_ = 0;
-  // A boundary pair's load, kept from before the barrier to the sums: i's
-  // side by slot, j's side in the order j's share sums them, each stamped
-  // with the step (a pair not touching this step writes none), so neither
-  // side reads the pair's touching flag, which the other thread may own.
+  // Boundary pairs (share_plan.hpp) are evaluated twice, by the thread of
+  // i's share and by that of j's, each from the ghosts and with its own
+  // copy of the pair's contact state. The same inputs give the same bits on
+  // both sides, so a step needs no barrier between the boundary pairs and
+  // the sums, and no load crosses between cores: only the ghosts do
+  // (README, "Two threads").
+  //
+  // Pairs over the ghosts (places in plan_.ghost_particle) with their
+  // contact state, copied from contacts_ by the plan.
+  struct GhostPairs {
+    std::vector<Pair> pairs;
+    std::vector<double> normal_stiffness;
+    std::vector<Vec3> shear_force;
+    std::vector<Touching> touching;
+  };
+  GhostPairs outgoing_;  // by slot of plan_.boundary_pairs: i's side
+  GhostPairs incoming_;  // by place in plan_.incoming: j's side
+  // i's side returns its contact state to share s's rows of contacts_
+  // (which the other side never writes) after each step.
+  void return_boundary_history(int s);
+  // i's side of a boundary pair's load, kept by slot until its place in
+  // the row, stamped with the step (a pair not touching this step writes
+  // none), so the row need not read the pair's touching flag.
   struct PairLoad {
     Vec3 force_on_j, torque_i;  // the torque terms lever (n x f_s)
     std::uint64_t step;
   };
-  struct IncomingLoad {
-    Vec3 force_on_j, torque_j;
-    std::uint64_t step;
+  std::vector<PairLoad> boundary_load_;
+  // Copies of plan_.ghost_particle's state, what the boundary pairs read,
+  // in two buffers: a step reads ghosts_[ghost_buffer_], the particles'
+  // state before it, while each share's thread writes its own ghosts into
+  // the other buffer after moving them. So a thread still reading another
+  // share's ghosts never sees that share's next state, and the threads
+  // share these compact arrays rather than scattered lines of each
+  // other's particles.
+  struct GhostState {
+    std::vector<Vec3> position, velocity, spin;
   };
-  std::vector<PairLoad> boundary_load_;      // by slot of plan_.boundary_pairs
-  std::vector<IncomingLoad> incoming_load_;  // by place in plan_.incoming
-  // Copies of plan_.ghost_particle's state, what the boundary pairs read:
-  // each share's thread writes its own after moving them (and the plan
-  // writes all), so the threads share these compact arrays rather than
-  // scattered lines of each other's particles (README, "Two threads").
-  std::vector<Vec3> ghost_position_, ghost_velocity_, ghost_spin_;
+  GhostState ghosts_[2];
+  int ghost_buffer_ = 0;
   std::vector<double> ghost_radius_;
-  void copy_ghosts(int s);
-  // The boundary pairs' contact state by slot, what they read and write
-  // before the barrier: copied from contacts_ by the plan, and back into
-  // each share's rows by its own thread after the barrier
-  // (return_boundary_history). So no thread writes into another share's
-  // rows, where one line holds the touching flags of 64 pairs and the
-  // shear forces of 2 or 3.
-  std::vector<double> boundary_normal_stiffness_;
-  std::vector<Vec3> boundary_shear_force_;
-  std::vector<Touching> boundary_touching_;
-  void return_boundary_history(int s);
-  // The boundary pairs' emit: stores each load in its slot.
-  struct BoundaryStore {
-    const std::int32_t* incoming_of_slot;
-    PairLoad* load;
-    IncomingLoad* incoming;
-    std::uint64_t step;
-    void operator()(std::int64_t slot, std::int32_t, std::int32_t, const Vec3& f, const Vec3& ti,
-                    const Vec3& tj) const {
-      load[slot] = PairLoad{f, ti, step};
-      incoming[incoming_of_slot[slot]] = IncomingLoad{f, tj, step};
-    }
-  };
+  void copy_ghosts(int s, GhostState& into);
 
   double dt_ = 0.0, dt_critical_ = 0.0, skin_ = 0.0;
   double time_ = 0.0;

@@ -60,14 +60,12 @@ void expect_consistent(const ContactList& c, const SharePlan& plan, int n) {
                      c.pairs()[plan.boundary_pairs[before.slot]].i < c.pairs()[plan.boundary_pairs[in.slot]].i));
       }
     }
-  // The early parts cover every slot once.
-  EXPECT_EQ(plan.first_early_slot.front(), 0);
-  EXPECT_EQ(plan.first_early_slot.back(), static_cast<std::int64_t>(crossing.size()));
-  EXPECT_TRUE(std::is_sorted(plan.first_early_slot.begin(), plan.first_early_slot.end()));
-  // Each slot's place in the incoming list holds that slot.
-  ASSERT_EQ(plan.incoming_of_slot.size(), crossing.size());
-  for (std::size_t slot = 0; slot < crossing.size(); ++slot)
-    EXPECT_EQ(plan.incoming[plan.incoming_of_slot[slot]].slot, static_cast<std::int32_t>(slot));
+  // Every slot arrives exactly once.
+  std::vector<bool> arrived(crossing.size(), false);
+  for (const SharePlan::Incoming& in : plan.incoming) {
+    ASSERT_FALSE(arrived[in.slot]);
+    arrived[in.slot] = true;
+  }
   // The ghosts: exactly the particles of the boundary pairs, once each,
   // ascending, each share's in its run; every slot's i and j found there.
   std::vector<std::int32_t> read;
@@ -105,13 +103,15 @@ TEST(SharePlan, ListsEveryCrossingPairOnceInSummationOrder) {
 TEST(SharePlan, WorkFollowsTheThreadsSpeeds) {
   const int n = 20000;
   const ContactList c = random_contacts(n, 30, 4);
-  // A thread three times as fast takes about three times the work (share
-  // 0's boundary pairs, which its work after the barrier leaves out,
-  // counted as its own).
+  // A thread three times as fast takes about three times the work of the
+  // rows and particles; each share's work also counts the boundary pairs
+  // it evaluates again as their j's side (share 1's, here).
   const SharePlan plan = plan_shares(c, n, {1.0, 3.0});
-  const double early = static_cast<double>(StepWork::own_pair) * static_cast<double>(plan.boundary_pairs.size());
-  const double ratio = static_cast<double>(plan.work[1]) / (static_cast<double>(plan.work[0]) + early);
-  EXPECT_NEAR(ratio, 3.0, 0.01);
+  const auto incoming = static_cast<double>(plan.first_incoming[2] - plan.first_incoming[1]);
+  ASSERT_EQ(plan.first_incoming[1], 0);
+  ASSERT_GT(incoming, 0);
+  const double rows_1 = static_cast<double>(plan.work[1]) - static_cast<double>(StepWork::own_pair) * incoming;
+  EXPECT_NEAR(rows_1 / static_cast<double>(plan.work[0]), 3.0, 0.01);
 }
 
 TEST(SharePlan, MoreSharesThanParticlesLeavesSomeEmpty) {
