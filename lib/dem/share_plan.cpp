@@ -86,7 +86,6 @@ SharePlan plan_shares(const ContactList& contacts, std::int64_t particle_count, 
   plan.work.assign(static_cast<std::size_t>(count), 0);
   for (int s = 0; s < count; ++s) {
     for (std::int64_t p = first[s]; p < first[s + 1]; ++p) plan.work[s] += particle_work(contacts, p);
-    plan.work[s] += StepWork::own_pair * (plan.first_incoming[s + 1] - plan.first_incoming[s]);
   }
   return plan;
 }

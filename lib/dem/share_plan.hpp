@@ -42,8 +42,10 @@ struct SharePlan {
   std::vector<std::int32_t> ghost_particle;
   std::vector<std::int64_t> first_ghost;
   std::vector<Pair> ghost_pair;  // by slot
-  // Each share's work in StepWork units, its incoming boundary pairs
-  // included (what its thread's speed is measured against).
+  // Each share's work in StepWork units, as the cut counts it: its rows and
+  // its particles. What a thread does besides (the boundary pairs it
+  // evaluates again as their j's side) shows as a lower measured speed,
+  // and the next cut gives it less.
   std::vector<std::int64_t> work;
 
   int shares() const { return static_cast<int>(first_particle.size()) - 1; }

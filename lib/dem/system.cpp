@@ -603,9 +603,11 @@ void System::plan_shares_for(int threads) {
 }
 
 void System::rebalance_shares() {
-  // Each thread's speed is its share's work after the barrier over the time
-  // it took (the work before it is cut evenly and waited for); the shares
-  // are recut when those times differ by more than 5 %.
+  // Each thread's speed is its share's work (as the cut counts it) over the
+  // time it took in the team; the shares are recut when those times differ
+  // by more than 5 %. Work the cut does not count (a share's incoming
+  // boundary pairs) lowers the measured speed, so the recut makes up for
+  // it.
   const int threads = plan_.shares();
   double slowest = 0.0, fastest = INFINITY, mean_rate = 0.0;
   std::vector<double> rate(threads);

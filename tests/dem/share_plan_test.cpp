@@ -103,15 +103,9 @@ TEST(SharePlan, ListsEveryCrossingPairOnceInSummationOrder) {
 TEST(SharePlan, WorkFollowsTheThreadsSpeeds) {
   const int n = 20000;
   const ContactList c = random_contacts(n, 30, 4);
-  // A thread three times as fast takes about three times the work of the
-  // rows and particles; each share's work also counts the boundary pairs
-  // it evaluates again as their j's side (share 1's, here).
+  // A thread three times as fast takes about three times the work.
   const SharePlan plan = plan_shares(c, n, {1.0, 3.0});
-  const auto incoming = static_cast<double>(plan.first_incoming[2] - plan.first_incoming[1]);
-  ASSERT_EQ(plan.first_incoming[1], 0);
-  ASSERT_GT(incoming, 0);
-  const double rows_1 = static_cast<double>(plan.work[1]) - static_cast<double>(StepWork::own_pair) * incoming;
-  EXPECT_NEAR(rows_1 / static_cast<double>(plan.work[0]), 3.0, 0.01);
+  EXPECT_NEAR(static_cast<double>(plan.work[1]) / static_cast<double>(plan.work[0]), 3.0, 0.01);
 }
 
 TEST(SharePlan, MoreSharesThanParticlesLeavesSomeEmpty) {
