@@ -67,8 +67,16 @@ void build_grid(const std::vector<Vec3>& position, const std::vector<std::int32_
   for (std::size_t k = 0; k < subset.size(); ++k) g.members[fill[cell_of_member[k]]++] = subset[k];
 }
 
-struct Counters {
+// A thread's counters and found pairs each on a line of their own: with
+// the two threads' side by side, every count and every push_back moved a
+// line between the cores (binary 20k on 2 threads, 2-core VM: the search
+// took 0.27 us per particle, 0.20 now; one thread 0.37).
+struct alignas(64) Counters {
   std::int64_t cells_visited = 0, tests = 0;
+};
+
+struct alignas(64) FoundPairs {
+  std::vector<Pair> pairs;  // storage kept from one search to the next
 };
 
 // Every member j of the cells that meet the ball of radius `reach` around
@@ -128,19 +136,19 @@ void scan(const Grid& g, std::int32_t i, double reach, const std::vector<Vec3>& 
 // The found parts sorted by (i, j) into out: a counting sort on i, then by
 // j within each i (the rows in parallel; each row's order is unique, so the
 // thread count changes nothing).
-void sort_pairs(const std::vector<std::vector<Pair>>& parts, std::size_t count, int threads,
+void sort_pairs(const std::vector<FoundPairs>& parts, std::size_t count, int threads,
                 std::vector<std::int64_t>& start, std::vector<std::int64_t>& fill, std::vector<Pair>& out) {
   start.assign(count + 1, 0);
   std::size_t total = 0;
-  for (const auto& part : parts) {
-    total += part.size();
-    for (const Pair& p : part) ++start[p.i + 1];
+  for (const FoundPairs& part : parts) {
+    total += part.pairs.size();
+    for (const Pair& p : part.pairs) ++start[p.i + 1];
   }
   for (std::size_t k = 0; k < count; ++k) start[k + 1] += start[k];
   out.resize(total);
   fill.assign(start.begin(), start.end() - 1);
-  for (const auto& part : parts)
-    for (const Pair& p : part) out[fill[p.i]++] = p;
+  for (const FoundPairs& part : parts)
+    for (const Pair& p : part.pairs) out[fill[p.i]++] = p;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k)
     std::sort(out.begin() + start[k], out.begin() + start[k + 1], [](const Pair& a, const Pair& b) { return a.j < b.j; });
@@ -151,7 +159,7 @@ void sort_pairs(const std::vector<std::vector<Pair>>& parts, std::size_t count, 
 struct NeighbourSearch::Buffers {
   std::vector<std::int32_t> small, large, cell_of_member, fill;
   Grid small_grid, large_grid;
-  std::vector<std::vector<Pair>> found;  // by thread
+  std::vector<FoundPairs> found;  // by thread
   std::vector<Counters> counters;        // by thread
   std::vector<std::int64_t> row_start, row_fill;
 };
@@ -212,12 +220,12 @@ void NeighbourSearch::find(const std::vector<Vec3>& position, const std::vector<
   const int threads = count >= 1024 ? omp_get_max_threads() : 1;
   b.found.resize(static_cast<std::size_t>(threads));
   b.counters.assign(static_cast<std::size_t>(threads), Counters{});
-  std::vector<std::vector<Pair>>& found = b.found;
+  std::vector<FoundPairs>& found = b.found;
   std::vector<Counters>& counters = b.counters;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
-    found[t].clear();
+    found[t].pairs.clear();
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
       const auto i = static_cast<std::int32_t>(k);
@@ -226,11 +234,11 @@ void NeighbourSearch::find(const std::vector<Vec3>& position, const std::vector<
       // index on a tie); a pair across classes by the large one.
       const auto owns = [&](std::int32_t j) { return radius[j] < ri || (radius[j] == ri && j > i); };
       if (ri <= split) {
-        scan(small_grid, i, 2 * ri + skin, position, radius, skin, owns, found[t], counters[t]);
+        scan(small_grid, i, 2 * ri + skin, position, radius, skin, owns, found[t].pairs, counters[t]);
       } else {
-        scan(large_grid, i, 2 * ri + skin, position, radius, skin, owns, found[t], counters[t]);
+        scan(large_grid, i, 2 * ri + skin, position, radius, skin, owns, found[t].pairs, counters[t]);
         scan(small_grid, i, ri + r_small_max + skin, position, radius, skin, [](std::int32_t) { return true; },
-             found[t], counters[t]);
+             found[t].pairs, counters[t]);
       }
     }
   }
