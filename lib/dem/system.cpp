@@ -366,6 +366,24 @@ class PairEvaluator {
 
 }  // namespace
 
+namespace {
+
+// The other share's ghosts are read at random, and a line from another core
+// takes 40-200 ns on the VM here: asking for the one a pair this far ahead
+// will read keeps several on their way (binary 20k on 2 threads, slow
+// phase: 0.80-0.82 -> 0.83-0.84 of two independent copies; 8 and 32 ahead
+// did as well).
+constexpr std::int64_t kGhostPrefetchDistance = 16;
+
+template <class Ghosts>
+void prefetch_ghost(const Ghosts& g, std::int32_t place) {
+  __builtin_prefetch(g.position.data() + place);
+  __builtin_prefetch(g.velocity.data() + place);
+  __builtin_prefetch(g.spin.data() + place);
+}
+
+}  // namespace
+
 template <bool Frictionless>
 void System::evaluate_outgoing(int s) {
   // The emit: each load kept in its slot.
@@ -383,8 +401,11 @@ void System::evaluate_outgoing(int s) {
       g.position.data(), g.velocity.data(), g.spin.data(), ghost_radius_.data(), out.pairs.data(),
       out.normal_stiffness.data(), out.shear_force.data(), out.touching.data(), batch, material_.friction, dt_,
       KeepBySlot{boundary_load_.data(), step_});
-  for (std::int64_t e = plan_.first_boundary[s]; e < plan_.first_boundary[s + 1]; ++e)
+  const std::int64_t last = plan_.first_boundary[s + 1];
+  for (std::int64_t e = plan_.first_boundary[s]; e < last; ++e) {
+    if (e + kGhostPrefetchDistance < last) prefetch_ghost(g, out.pairs[e + kGhostPrefetchDistance].j);
     evaluate.visit(e, out.pairs[e].i, out.pairs[e].j);
+  }
   evaluate.flush();
 }
 
@@ -408,8 +429,11 @@ void System::sum_incoming(int s) {
       g.position.data(), g.velocity.data(), g.spin.data(), ghost_radius_.data(), in.pairs.data(),
       in.normal_stiffness.data(), in.shear_force.data(), in.touching.data(), batch, material_.friction, dt_,
       AddToJ{force_.data(), torque_.data(), plan_.incoming.data()});
-  for (std::int64_t e = plan_.first_incoming[s]; e < plan_.first_incoming[s + 1]; ++e)
+  const std::int64_t last = plan_.first_incoming[s + 1];
+  for (std::int64_t e = plan_.first_incoming[s]; e < last; ++e) {
+    if (e + kGhostPrefetchDistance < last) prefetch_ghost(g, in.pairs[e + kGhostPrefetchDistance].i);
     evaluate.visit(e, in.pairs[e].i, in.pairs[e].j);
+  }
   evaluate.flush();
 }
 
