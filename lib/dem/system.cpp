@@ -179,11 +179,13 @@ void System::set_friction(double friction) {
   m.friction = friction;
   validate(m);
   material_ = m;
+  plan_ = SharePlan{};  // frictionless steps left the ghosts' velocities behind
 }
 
 void System::stop_motion() {
   std::fill(particles_.velocity.begin(), particles_.velocity.end(), Vec3::Zero());
   std::fill(particles_.angular_velocity.begin(), particles_.angular_velocity.end(), Vec3::Zero());
+  plan_ = SharePlan{};  // the next step plans again and copies the ghosts anew
 }
 
 bool System::skin_used_up() const {
@@ -375,11 +377,13 @@ namespace {
 // did as well).
 constexpr std::int64_t kGhostPrefetchDistance = 16;
 
-template <class Ghosts>
+template <bool Frictionless, class Ghosts>
 void prefetch_ghost(const Ghosts& g, std::int32_t place) {
   __builtin_prefetch(g.position.data() + place);
-  __builtin_prefetch(g.velocity.data() + place);
-  __builtin_prefetch(g.spin.data() + place);
+  if constexpr (!Frictionless) {
+    __builtin_prefetch(g.velocity.data() + place);
+    __builtin_prefetch(g.spin.data() + place);
+  }
 }
 
 }  // namespace
@@ -403,7 +407,7 @@ void System::evaluate_outgoing(int s) {
       KeepBySlot{boundary_load_.data(), step_});
   const std::int64_t last = plan_.first_boundary[s + 1];
   for (std::int64_t e = plan_.first_boundary[s]; e < last; ++e) {
-    if (e + kGhostPrefetchDistance < last) prefetch_ghost(g, out.pairs[e + kGhostPrefetchDistance].j);
+    if (e + kGhostPrefetchDistance < last) prefetch_ghost<Frictionless>(g, out.pairs[e + kGhostPrefetchDistance].j);
     evaluate.visit(e, out.pairs[e].i, out.pairs[e].j);
   }
   evaluate.flush();
@@ -431,7 +435,7 @@ void System::sum_incoming(int s) {
       AddToJ{force_.data(), torque_.data(), plan_.incoming.data()});
   const std::int64_t last = plan_.first_incoming[s + 1];
   for (std::int64_t e = plan_.first_incoming[s]; e < last; ++e) {
-    if (e + kGhostPrefetchDistance < last) prefetch_ghost(g, in.pairs[e + kGhostPrefetchDistance].i);
+    if (e + kGhostPrefetchDistance < last) prefetch_ghost<Frictionless>(g, in.pairs[e + kGhostPrefetchDistance].i);
     evaluate.visit(e, in.pairs[e].i, in.pairs[e].j);
   }
   evaluate.flush();
@@ -582,12 +586,17 @@ double System::integrate(std::int64_t first, std::int64_t last) {
   return fastest;
 }
 
+template <bool Frictionless>
 void System::copy_ghosts(int s, GhostState& into) {
   for (std::int64_t g = plan_.first_ghost[s]; g < plan_.first_ghost[s + 1]; ++g) {
     const std::int32_t p = plan_.ghost_particle[g];
     into.position[g] = particles_.position[p];
-    into.velocity[g] = particles_.velocity[p];
-    into.spin[g] = particles_.angular_velocity[p];
+    // Without friction the law reads positions only (a change of friction
+    // plans again, which copies everything).
+    if constexpr (!Frictionless) {
+      into.velocity[g] = particles_.velocity[p];
+      into.spin[g] = particles_.angular_velocity[p];
+    }
   }
 }
 
@@ -621,7 +630,7 @@ void System::plan_shares_for(int threads) {
   }
   ghost_radius_.resize(ghosts);
   for (std::size_t g = 0; g < ghosts; ++g) ghost_radius_[g] = particles_.radius[plan_.ghost_particle[g]];
-  for (int s = 0; s < threads; ++s) copy_ghosts(s, ghosts_[ghost_buffer_]);
+  for (int s = 0; s < threads; ++s) copy_ghosts<false>(s, ghosts_[ghost_buffer_]);
   clock_.assign(threads, ThreadClock{});
   steps_since_balance_ = 0;
 }
@@ -683,7 +692,7 @@ void System::advance_particles() {
       wall_forces_on(share[s], share[s + 1]);
       max_speed2 = std::max(max_speed2, integrate<Frictionless>(share[s], share[s + 1]));
       if (touch_filter_ != nullptr) pack_spheres(share[s], share[s + 1]);
-      copy_ghosts(s, next_ghosts);
+      copy_ghosts<Frictionless>(s, next_ghosts);
     }
     if (team != threads) {
 #pragma omp atomic write

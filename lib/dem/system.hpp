@@ -218,6 +218,7 @@ class System {
   GhostState ghosts_[2];
   int ghost_buffer_ = 0;
   std::vector<double> ghost_radius_;
+  template <bool Frictionless>
   void copy_ghosts(int s, GhostState& into);
 
   double dt_ = 0.0, dt_critical_ = 0.0, skin_ = 0.0;

@@ -71,6 +71,29 @@ TEST(Determinism, OneTwoThreeAndEightThreadsGiveIdenticalBytes) {
   EXPECT_EQ(one, run_with_threads(8, 1000));
 }
 
+// What a protocol changes between steps (friction, from a pack's 0 to a
+// shear's 0.5; the velocities) reaches every thread's copies of the
+// particles (the ghosts, system.hpp).
+std::vector<char> changed_between_steps(int threads) {
+  omp_set_num_threads(threads);
+  System s(squeezed_gas());
+  s.set_friction(0.0);
+  s.run(300);
+  s.set_friction(0.5);
+  s.run(200);
+  s.stop_motion();
+  s.run(200);
+  omp_set_num_threads(1);
+  return bytes(s);
+}
+
+TEST(Determinism, ChangesBetweenStepsReachEveryThread) {
+  const ScopedParallelMinimum threaded(1024);
+  const auto one = changed_between_steps(1);
+  EXPECT_EQ(one, changed_between_steps(2));
+  EXPECT_EQ(one, changed_between_steps(3));
+}
+
 TEST(Determinism, RestartedStateContinuesBitwise) {
   System uninterrupted(squeezed_gas());
   uninterrupted.run(1000);
