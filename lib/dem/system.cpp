@@ -499,10 +499,10 @@ void System::sum_pair_forces(int s) {
   const std::int64_t last_boundary = plan_.first_boundary[s + 1];
   // The pairs between two boundary pairs are one run: filtered where there
   // is a filter (touch_filter.hpp), so that the filter never reads a
-  // boundary pair's j, which the next share's thread moves. Near the
-  // share's end the runs are a pair or two long, and a call of the filter
-  // costs more than the pairs it could skip: runs shorter than this are
-  // visited pair by pair (the same bits; with two shares on one core,
+  // boundary pair's j, which the next share's thread moves. In the rows of
+  // particles by the cut the runs are a pair or two long, and a call of the
+  // filter costs more than the pairs it could skip: runs shorter than this
+  // are visited pair by pair (the same bits; with two shares on one core,
   // binary 20k, the rows' time went 5 % down).
   constexpr std::int64_t kShortestFilteredRun = 32;
   for (std::int64_t b = plan_.first_boundary[s];; ++b) {
