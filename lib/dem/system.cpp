@@ -20,13 +20,15 @@
 namespace triax::dem {
 namespace {
 
-// Below this many particles a step runs on one thread: waking a team
-// costs more than the work. Measured on 2 cores (triax-bench on Table 3
-// packings at rest): two threads were slower than one at 1,071 and 3,791
-// particles (0.74x, 0.81x), even at 4,591 (1.03x) and faster from 4,224
-// up (1.22x; 1.57x at 9,265). Results do not depend on it (each element
-// is computed the same way on any thread).
-std::atomic<std::int64_t> parallel_minimum{4096};
+// Below this many particles a step runs on one thread: the data fit one
+// core's caches and a team costs more than it shares. Measured on 2 cores
+// (triax-bench --case binary --particles N at rest, both of the VM's
+// phases), since the step lost its barrier (a6ffb73): two threads against
+// one 0.87-1.4x at 1,003 and 2,006 particles, 0.91-0.99x at 2,499, and
+// 1.1-1.66x at 2,992 and 3,502 (the slow phase giving the lower end).
+// With a barrier per step it was 4,096 (0.81x at 3,791). Results do not
+// depend on it (each element is computed the same way on any thread).
+std::atomic<std::int64_t> parallel_minimum{3000};
 
 // A wall candidate's stored force where it does not touch (a touching
 // one's is >= 0).

@@ -33,8 +33,8 @@ struct SystemState {
   std::uint64_t step = 0;
 };
 
-// Below this many particles a step runs on one thread (default 4096: two
-// threads were slower than one below ~4,000 on 2 cores). Process-wide;
+// Below this many particles a step runs on one thread (default 3000: two
+// threads gained nothing below ~2,500 on 2 cores). Process-wide;
 // tests lower it to check on small systems that the thread count changes
 // no bit.
 std::int64_t parallel_minimum_particles();
