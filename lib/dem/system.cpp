@@ -388,6 +388,27 @@ void prefetch_ghost(const Ghosts& g, std::int32_t place) {
   }
 }
 
+// Pairs [first, last) over the ghosts `g`, from `p`'s contact state
+// (System::GhostPairs), each load handed to `emit` in order; the ghost of
+// the other share (j on i's side, i on j's) is asked for ahead.
+enum class OtherShare { j, i };
+template <bool Frictionless, class Ghosts, class GhostPairs, class Emit>
+void evaluate_ghost_pairs(const Ghosts& g, const double* radius, GhostPairs& p, std::int64_t first, std::int64_t last,
+                          OtherShare other, double friction, double dt, Emit emit) {
+  ContactBatch batch;
+  PairEvaluator<Frictionless, Emit> evaluate(g.position.data(), g.velocity.data(), g.spin.data(), radius,
+                                             p.pairs.data(), p.normal_stiffness.data(), p.shear_force.data(),
+                                             p.touching.data(), batch, friction, dt, emit);
+  for (std::int64_t e = first; e < last; ++e) {
+    if (e + kGhostPrefetchDistance < last) {
+      const Pair& ahead = p.pairs[e + kGhostPrefetchDistance];
+      prefetch_ghost<Frictionless>(g, other == OtherShare::j ? ahead.j : ahead.i);
+    }
+    evaluate.visit(e, p.pairs[e].i, p.pairs[e].j);
+  }
+  evaluate.flush();
+}
+
 }  // namespace
 
 template <bool Frictionless>
@@ -400,19 +421,9 @@ void System::evaluate_outgoing(int s) {
       load[slot] = PairLoad{f, ti, step};
     }
   };
-  const GhostState& g = ghosts_[ghost_buffer_];
-  GhostPairs& out = outgoing_;
-  ContactBatch batch;
-  PairEvaluator<Frictionless, KeepBySlot> evaluate(
-      g.position.data(), g.velocity.data(), g.spin.data(), ghost_radius_.data(), out.pairs.data(),
-      out.normal_stiffness.data(), out.shear_force.data(), out.touching.data(), batch, material_.friction, dt_,
-      KeepBySlot{boundary_load_.data(), step_});
-  const std::int64_t last = plan_.first_boundary[s + 1];
-  for (std::int64_t e = plan_.first_boundary[s]; e < last; ++e) {
-    if (e + kGhostPrefetchDistance < last) prefetch_ghost<Frictionless>(g, out.pairs[e + kGhostPrefetchDistance].j);
-    evaluate.visit(e, out.pairs[e].i, out.pairs[e].j);
-  }
-  evaluate.flush();
+  evaluate_ghost_pairs<Frictionless>(ghosts_[ghost_buffer_], ghost_radius_.data(), outgoing_, plan_.first_boundary[s],
+                                     plan_.first_boundary[s + 1], OtherShare::j, material_.friction, dt_,
+                                     KeepBySlot{boundary_load_.data(), step_});
 }
 
 template <bool Frictionless>
@@ -428,19 +439,9 @@ void System::sum_incoming(int s) {
       if constexpr (!Frictionless) torque[j] -= tj;
     }
   };
-  const GhostState& g = ghosts_[ghost_buffer_];
-  GhostPairs& in = incoming_;
-  ContactBatch batch;
-  PairEvaluator<Frictionless, AddToJ> evaluate(
-      g.position.data(), g.velocity.data(), g.spin.data(), ghost_radius_.data(), in.pairs.data(),
-      in.normal_stiffness.data(), in.shear_force.data(), in.touching.data(), batch, material_.friction, dt_,
-      AddToJ{force_.data(), torque_.data(), plan_.incoming.data()});
-  const std::int64_t last = plan_.first_incoming[s + 1];
-  for (std::int64_t e = plan_.first_incoming[s]; e < last; ++e) {
-    if (e + kGhostPrefetchDistance < last) prefetch_ghost<Frictionless>(g, in.pairs[e + kGhostPrefetchDistance].i);
-    evaluate.visit(e, in.pairs[e].i, in.pairs[e].j);
-  }
-  evaluate.flush();
+  evaluate_ghost_pairs<Frictionless>(ghosts_[ghost_buffer_], ghost_radius_.data(), incoming_, plan_.first_incoming[s],
+                                     plan_.first_incoming[s + 1], OtherShare::i, material_.friction, dt_,
+                                     AddToJ{force_.data(), torque_.data(), plan_.incoming.data()});
 }
 
 void System::return_boundary_history(int s) {
