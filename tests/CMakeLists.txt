@@ -31,6 +31,8 @@ triax_test(dem_test LIBS triax_dem SOURCES
   dem/servo_test.cpp
   dem/measurements_test.cpp
   dem/share_plan_test.cpp
+  dem/team_counting_sort_test.cpp
+  dem/contact_list_test.cpp
   dem/space_order_test.cpp
   dem/touch_filter_test.cpp
   dem/input_validation_test.cpp

@@ -21,8 +21,9 @@ class ContactList {
   // Replace the candidates by new_pairs (sorted by (i, j)), keeping the
   // shear force of every pair present in both; rebuilds the row index.
   // new_pairs is left holding the old candidates' storage, for the next
-  // search to fill (no fresh pages at each rebuild).
-  void rebuild(std::vector<Pair>& new_pairs, std::size_t particle_count);
+  // search to fill (no fresh pages at each rebuild). On up to `threads`
+  // threads, with the same result on any number.
+  void rebuild(std::vector<Pair>& new_pairs, std::size_t particle_count, int threads = 1);
 
   // Seed histories (a restart): every given pair must be a candidate.
   // Returns the number of pairs that were not, which the caller reports.
@@ -47,7 +48,8 @@ class ContactList {
   std::vector<std::int64_t> first_as_i;
 
   // Fills normal_stiffness from per-particle stiffnesses (after rebuild).
-  void set_normal_stiffness(const std::vector<double>& particle_stiffness, StiffnessReading reading);
+  void set_normal_stiffness(const std::vector<double>& particle_stiffness, StiffnessReading reading,
+                            int threads = 1);
 
  private:
   std::vector<Pair> pair_;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "dem/team_counting_sort.hpp"
+
 namespace triax::dem {
 namespace {
 
@@ -38,14 +40,12 @@ struct Grid {
   std::int64_t cells() const { return static_cast<std::int64_t>(cell_start.size()) - 1; }
 };
 
-// Fills g with the members of `subset` (cell_of_member and fill are
-// scratch; every vector keeps its storage from the last search).
-void build_grid(const std::vector<Vec3>& position, const std::vector<std::int32_t>& subset, const Vec3& lo,
-                const Vec3& hi, double h, Grid& g, std::vector<std::int32_t>& cell_of_member,
-                std::vector<std::int32_t>& fill) {
+// The cells of a grid over [lo, hi] for `members` members, of size h or
+// larger (cheap: the team fills it, fill_grid).
+void shape_grid(Grid& g, std::size_t members, const Vec3& lo, const Vec3& hi, double h) {
   g.lo = lo;
   // Keep the cell count near the member count even for a dilute box.
-  const double max_cells = std::max<double>(64.0, 8.0 * static_cast<double>(subset.size()));
+  const double max_cells = std::max<double>(64.0, 8.0 * static_cast<double>(members));
   for (;;) {
     double cells = 1.0;
     for (int a = 0; a < 3; ++a) cells *= std::max(1.0, std::floor((hi[a] - lo[a]) / h));
@@ -54,17 +54,26 @@ void build_grid(const std::vector<Vec3>& position, const std::vector<std::int32_
   }
   g.h = h;
   for (int a = 0; a < 3; ++a) g.n[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / h)));
-  const std::size_t cells = static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2];
-  cell_of_member.resize(subset.size());
-  g.cell_start.assign(cells + 1, 0);
-  for (std::size_t k = 0; k < subset.size(); ++k) {
-    cell_of_member[k] = g.cell_of(position[subset[k]]);
-    ++g.cell_start[cell_of_member[k] + 1];
-  }
-  for (std::size_t c = 0; c < cells; ++c) g.cell_start[c + 1] += g.cell_start[c];
-  g.members.resize(subset.size());
-  fill.assign(g.cell_start.begin(), g.cell_start.end() - 1);
-  for (std::size_t k = 0; k < subset.size(); ++k) g.members[fill[cell_of_member[k]]++] = subset[k];
+  g.cell_start.resize(static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2] + 1);
+  g.members.resize(members);
+}
+
+// Called by every thread of the team: the members of `subset` into g's
+// cells, ascending within each (cell_of_member and fill are scratch, sized
+// for the subset and the cells; every vector keeps its storage from the
+// last search).
+void fill_grid(Grid& g, const std::vector<Vec3>& position, const std::vector<std::int32_t>& subset,
+               std::vector<std::int32_t>& cell_of_member, std::vector<std::int32_t>& fill) {
+  const auto members = static_cast<std::int64_t>(subset.size());
+#pragma omp for schedule(static)
+  for (std::int64_t k = 0; k < members; ++k) cell_of_member[k] = g.cell_of(position[subset[k]]);
+  team_counting_sort(
+      g.cells(),
+      [&](auto visit) {
+        for (std::int64_t k = 0; k < members; ++k) visit(k);
+      },
+      [&](std::int64_t k) { return cell_of_member[k]; },
+      [&](std::int64_t k, std::int32_t place) { g.members[place] = subset[k]; }, g.cell_start, fill);
 }
 
 // A thread's counters and found pairs each on a line of their own: with
@@ -133,31 +142,28 @@ void scan(const Grid& g, std::int32_t i, double reach, const std::vector<Vec3>& 
   }
 }
 
-// The found parts sorted by (i, j) into out: a counting sort on i, then by
-// j within each i (the rows in parallel; each row's order is unique, so the
-// thread count changes nothing).
-void sort_pairs(const std::vector<FoundPairs>& parts, std::size_t count, int threads,
-                std::vector<std::int64_t>& start, std::vector<std::int64_t>& fill, std::vector<Pair>& out) {
-  start.assign(count + 1, 0);
-  std::size_t total = 0;
-  for (const FoundPairs& part : parts) {
-    total += part.pairs.size();
-    for (const Pair& p : part.pairs) ++start[p.i + 1];
-  }
-  for (std::size_t k = 0; k < count; ++k) start[k + 1] += start[k];
-  out.resize(total);
-  fill.assign(start.begin(), start.end() - 1);
-  for (const FoundPairs& part : parts)
-    for (const Pair& p : part.pairs) out[fill[p.i]++] = p;
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k)
-    std::sort(out.begin() + start[k], out.begin() + start[k + 1], [](const Pair& a, const Pair& b) { return a.j < b.j; });
+// Called by every thread of the team: the found parts sorted by (i, j) into
+// out (sized for all of them), a counting sort on i and then each row by j
+// by the thread that placed it. Each row's order is unique, so the team
+// changes nothing.
+void sort_pairs(const std::vector<FoundPairs>& parts, std::int64_t particles, std::vector<std::int64_t>& start,
+                std::vector<std::int64_t>& fill, std::vector<Pair>& out) {
+  const KeyRange mine = team_counting_sort(
+      particles,
+      [&](auto visit) {
+        for (const FoundPairs& part : parts)
+          for (const Pair& p : part.pairs) visit(p);
+      },
+      [](const Pair& p) { return p.i; }, [&](const Pair& p, std::int64_t place) { out[place] = p; }, start, fill);
+  // fill[k] is where row k ends (start[k + 1] may be another thread's).
+  for (std::int64_t k = mine.first; k < mine.last; ++k)
+    std::sort(out.begin() + start[k], out.begin() + fill[k], [](const Pair& a, const Pair& b) { return a.j < b.j; });
 }
 
 }  // namespace
 
 struct NeighbourSearch::Buffers {
-  std::vector<std::int32_t> small, large, cell_of_member, fill;
+  std::vector<std::int32_t> small, large, cell_of_member, cell_fill;
   Grid small_grid, large_grid;
   std::vector<FoundPairs> found;  // by thread
   std::vector<Counters> counters;        // by thread
@@ -209,23 +215,31 @@ void NeighbourSearch::find(const std::vector<Vec3>& position, const std::vector<
       large.push_back(static_cast<std::int32_t>(p));
     }
   }
-  const Grid& small_grid = b.small_grid;
-  const Grid& large_grid = b.large_grid;
-  build_grid(position, small, lo, hi, cell_size > 0 ? cell_size : 2 * r_small_max + skin, b.small_grid,
-             b.cell_of_member, b.fill);
-  if (two) build_grid(position, large, lo, hi, 2 * r_max + skin, b.large_grid, b.cell_of_member, b.fill);
+  Grid& small_grid = b.small_grid;
+  Grid& large_grid = b.large_grid;
+  shape_grid(small_grid, small.size(), lo, hi, cell_size > 0 ? cell_size : 2 * r_small_max + skin);
+  if (two) shape_grid(large_grid, large.size(), lo, hi, 2 * r_max + skin);
+  b.cell_of_member.resize(std::max(small.size(), large.size()));
+  b.cell_fill.resize(static_cast<std::size_t>(std::max(small_grid.cells(), two ? large_grid.cells() : 0)));
+  b.row_start.resize(count + 1);
+  b.row_fill.resize(count);
 
-  // Each thread searches a contiguous block of particles; the final sort
-  // makes the result independent of the thread count anyway.
+  // One team for the grids, the scan and the sort. Each thread scans a
+  // contiguous block of particles; the sort makes the result independent
+  // of the team anyway.
   const int threads = count >= 1024 ? omp_get_max_threads() : 1;
   b.found.resize(static_cast<std::size_t>(threads));
+  for (FoundPairs& part : b.found) part.pairs.clear();
   b.counters.assign(static_cast<std::size_t>(threads), Counters{});
   std::vector<FoundPairs>& found = b.found;
   std::vector<Counters>& counters = b.counters;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
-    found[t].pairs.clear();
+    fill_grid(small_grid, position, small, b.cell_of_member, b.cell_fill);
+#pragma omp barrier
+    if (two) fill_grid(large_grid, position, large, b.cell_of_member, b.cell_fill);
+#pragma omp barrier
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
       const auto i = static_cast<std::int32_t>(k);
@@ -241,6 +255,13 @@ void NeighbourSearch::find(const std::vector<Vec3>& position, const std::vector<
              found[t].pairs, counters[t]);
       }
     }
+#pragma omp single
+    {
+      std::size_t total = 0;
+      for (const FoundPairs& part : found) total += part.pairs.size();
+      out.resize(total);
+    }
+    sort_pairs(found, static_cast<std::int64_t>(count), b.row_start, b.row_fill, out);
   }
   if (stats) {
     stats->cells = small_grid.cells() + (two ? large_grid.cells() : 0);
@@ -251,7 +272,6 @@ void NeighbourSearch::find(const std::vector<Vec3>& position, const std::vector<
       stats->cells_visited += c.cells_visited;
     }
   }
-  sort_pairs(found, count, threads, b.row_start, b.row_fill, out);
 }
 
 std::vector<Pair> find_pairs_brute_force(const std::vector<Vec3>& position,

@@ -203,29 +203,42 @@ void System::rebuild_neighbours() {
     hi[a] = walls_.position[2 * a + 1];
   }
   search_.find(particles_.position, particles_.radius, lo, hi, skin_, found_pairs_);
-  contacts_.rebuild(found_pairs_, particles_.size());
+  // The rest on the step's team too: serial, it was a quarter of a
+  // rebuild on two threads (binary 20k, pack: 1.5 of 7 ms).
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const int threads = n >= parallel_minimum.load(std::memory_order_relaxed) ? omp_get_max_threads() : 1;
+  contacts_.rebuild(found_pairs_, particles_.size(), threads);
+  contacts_.set_normal_stiffness(stiffness_, material_.stiffness_reading, threads);
   // The pair loop's pre-test where most candidates stay apart (it changes
   // no bit, only which pairs the loop need not look at).
-  std::size_t overlapping = 0;
-  for (const Pair& p : contacts_.pairs()) overlapping += particles_.overlap(p.i, p.j);
+  const std::vector<Pair>& pairs = contacts_.pairs();
+  const auto candidates = static_cast<std::int64_t>(pairs.size());
+  std::int64_t overlapping = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : overlapping)
+  for (std::int64_t k = 0; k < candidates; ++k) overlapping += particles_.overlap(pairs[k].i, pairs[k].j);
   const bool mostly_apart = static_cast<double>(overlapping) <
                             kTouchFilterBelowOverlapShare * static_cast<double>(contacts_.size());
   touch_filter_ = mostly_apart ? touch_filter() : nullptr;
-  if (touch_filter_ != nullptr) {
-    packed_.resize(particles_.size());
-    pack_spheres(0, static_cast<std::int64_t>(particles_.size()));
-  }
-  contacts_.set_normal_stiffness(stiffness_, material_.stiffness_reading);
-  for (int w = 0; w < kWallCount; ++w) {
-    auto& list = wall_candidates_[w];
-    list.clear();
-    for (std::size_t p = 0; p < particles_.size(); ++p) {
-      const double gap = -wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
-      if (gap < skin_) list.push_back(static_cast<std::int32_t>(p));
+  if (touch_filter_ != nullptr) packed_.resize(particles_.size());
+#pragma omp parallel num_threads(threads)
+  {
+    if (touch_filter_ != nullptr) {
+      const int team = omp_get_num_threads(), t = omp_get_thread_num();
+      pack_spheres(n * t / team, n * (t + 1) / team);
     }
-    wall_candidate_stiffness_[w].resize(list.size());
-    wall_candidate_force_[w].resize(list.size());
-    for (std::size_t c = 0; c < list.size(); ++c) wall_candidate_stiffness_[w][c] = wall_contact_stiffness(list[c]);
+    // A wall per thread at a time: each list in particle order.
+#pragma omp for schedule(static)
+    for (int w = 0; w < kWallCount; ++w) {
+      auto& list = wall_candidates_[w];
+      list.clear();
+      for (std::int64_t p = 0; p < n; ++p) {
+        const double gap = -wall_overlap(w, walls_.position[w], particles_.position[p], particles_.radius[p]);
+        if (gap < skin_) list.push_back(static_cast<std::int32_t>(p));
+      }
+      wall_candidate_stiffness_[w].resize(list.size());
+      wall_candidate_force_[w].resize(list.size());
+      for (std::size_t c = 0; c < list.size(); ++c) wall_candidate_stiffness_[w][c] = wall_contact_stiffness(list[c]);
+    }
   }
   plan_ = SharePlan{};  // the work per particle has changed (the threads' speeds stay)
   particle_travel_ = 0.0;
@@ -633,6 +646,8 @@ void System::plan_shares_for(int threads) {
   }
   ghost_radius_.resize(ghosts);
   for (std::size_t g = 0; g < ghosts; ++g) ghost_radius_[g] = particles_.radius[plan_.ghost_particle[g]];
+  // Each share's by the thread that steps it, from its own particles.
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
   for (int s = 0; s < threads; ++s) copy_ghosts<false>(s, ghosts_[ghost_buffer_]);
   clock_.assign(threads, ThreadClock{});
   steps_since_balance_ = 0;
