@@ -28,6 +28,14 @@ std::optional<StiffnessReading> stiffness_reading_named(const std::string& name)
   return std::nullopt;
 }
 
+const char* particle_order_name(ParticleOrder order) { return order == ParticleOrder::slabs ? "slabs" : "z_curve"; }
+
+std::optional<ParticleOrder> particle_order_named(const std::string& name) {
+  for (const auto order : {ParticleOrder::z_curve, ParticleOrder::slabs})
+    if (name == particle_order_name(order)) return order;
+  return std::nullopt;
+}
+
 void validate(const Material& m) {
   require(std::isfinite(m.density) && m.density > 0, "material density (kg/m^3)", m.density, "(0, inf)");
   require(std::isfinite(m.stiffness_per_radius) && m.stiffness_per_radius > 0,

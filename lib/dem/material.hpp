@@ -30,6 +30,18 @@ struct Material {
   StiffnessReading stiffness_reading = StiffnessReading::ball_property;  // material.stiffness_reading
 };
 
+// How specimens are numbered (space_order.hpp) when placed, imported or
+// renumbered. The numbering sets the order of every sum: the two orders
+// give different bits.
+enum class ParticleOrder {
+  // A Z-order (Morton) curve over cells of 2 r_max. The default.
+  z_curve,
+  // Slabs one cell thick across the longest axis, a 2D Z-order curve within
+  // each: a thread's share then ends at about a plane, with half the
+  // boundary pairs of a Z-order cut (README, "Two threads").
+  slabs,
+};
+
 struct Numerics {
   // dt = timestep_safety * sqrt(m_min / k_max) (PHYSICS.md).
   double timestep_safety = 0.2;
@@ -37,12 +49,18 @@ struct Numerics {
   double density_scale = 1.0;
   // Verlet skin of the neighbour list, as a fraction of the smallest radius.
   double neighbour_skin = 0.2;
+  ParticleOrder particle_order = ParticleOrder::z_curve;  // numerics.particle_order
 };
 
 // The reading's name in configs and states: "ball_property" or
 // "contact_property"; stiffness_reading_named returns nullopt for others.
 const char* stiffness_reading_name(StiffnessReading reading);
 std::optional<StiffnessReading> stiffness_reading_named(const std::string& name);
+
+// The order's name in configs and states: "z_curve" or "slabs";
+// particle_order_named returns nullopt for others.
+const char* particle_order_name(ParticleOrder order);
+std::optional<ParticleOrder> particle_order_named(const std::string& name);
 
 // Throw InputError naming the quantity and its allowed range.
 void validate(const Material& material);

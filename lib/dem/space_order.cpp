@@ -10,24 +10,49 @@
 
 namespace triax::dem {
 
-std::vector<std::size_t> spatial_order(const ParticleSet& ps, double cell, bool ties_by_position) {
-  // Morton (Z-order) code of each particle's cell: 21 bits per axis.
-  const auto spread = [](std::uint64_t v) {
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-  };
-  Vec3 lo = Vec3::Constant(INFINITY);
-  for (const auto& x : ps.position) lo = lo.cwiseMin(x);
+namespace {
+
+// Bit k of v to bit 3k (21 bits), or to bit 2k (21 bits).
+std::uint64_t spread3(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+std::uint64_t spread2(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 16) & 0x0000ffff0000ffffULL;
+  v = (v | v << 8) & 0x00ff00ff00ff00ffULL;
+  v = (v | v << 4) & 0x0f0f0f0f0f0f0f0fULL;
+  v = (v | v << 2) & 0x3333333333333333ULL;
+  v = (v | v << 1) & 0x5555555555555555ULL;
+  return v;
+}
+
+}  // namespace
+
+std::vector<std::size_t> spatial_order(const ParticleSet& ps, double cell, bool ties_by_position, ParticleOrder curve) {
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (const auto& x : ps.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  // Each particle's cell, 21 bits per axis: its Z-order (Morton) code, or
+  // its slab across the longest axis (the first of equals) above the 2D
+  // code of the other two.
+  int across = 0;
+  for (int a = 1; a < 3; ++a)
+    if (hi[a] - lo[a] > hi[across] - lo[across]) across = a;
+  const int u = (across + 1) % 3, v = (across + 2) % 3;
   std::vector<std::uint64_t> code(ps.size());
   for (std::size_t p = 0; p < ps.size(); ++p) {
     const Vec3 c = (ps.position[p] - lo) / cell;
-    code[p] = spread(static_cast<std::uint64_t>(c[0])) | spread(static_cast<std::uint64_t>(c[1])) << 1 |
-              spread(static_cast<std::uint64_t>(c[2])) << 2;
+    const auto at = [&](int a) { return static_cast<std::uint64_t>(c[a]); };
+    code[p] = curve == ParticleOrder::slabs ? (at(across) & 0x1fffff) << 42 | spread2(at(u)) | spread2(at(v)) << 1
+                                            : spread3(at(0)) | spread3(at(1)) << 1 | spread3(at(2)) << 2;
   }
   std::vector<std::size_t> order(ps.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/material.hpp"
 #include "dem/neighbour_search.hpp"
 #include "dem/particles.hpp"
 
@@ -21,8 +22,10 @@ struct SystemState;
 // `particles` of the k-th particle along the curve. Particles in one cell
 // keep their order, or with ties_by_position go by x, then y, then z, so
 // that the order (and every bit after it) is a function of the positions
-// alone.
-std::vector<std::size_t> spatial_order(const ParticleSet& particles, double cell, bool ties_by_position = false);
+// alone. ParticleOrder::slabs takes slabs one cell thick across the box's
+// longest axis in turn, each along a 2D Z-order curve (material.hpp).
+std::vector<std::size_t> spatial_order(const ParticleSet& particles, double cell, bool ties_by_position = false,
+                                       ParticleOrder curve = ParticleOrder::z_curve);
 
 // `particles` taken in `order` (a permutation of its indices), ids included.
 ParticleSet reordered(const ParticleSet& particles, const std::vector<std::size_t>& order);

@@ -757,7 +757,8 @@ void System::renumber_if_decayed() {
   // After the skin test: the candidates hold every overlapping pair.
   double r_max = 0.0;
   for (const double r : particles_.radius) r_max = std::max(r_max, r);
-  const std::vector<std::size_t> order = spatial_order(particles_, 2 * r_max, /*ties_by_position=*/true);
+  const std::vector<std::size_t> order =
+      spatial_order(particles_, 2 * r_max, /*ties_by_position=*/true, numerics_.particle_order);
   const double now = overlapping_pair_gap(particles_, contacts_.pairs());
   const double fresh = overlapping_pair_gap(particles_, contacts_.pairs(), order);
   if (now > kDecayedGapRatio * fresh) renumber(order);

@@ -42,6 +42,12 @@ dem::Numerics read_numerics(Config& config) {
   n.timestep_safety = config.get_double("numerics.timestep_safety", defaults.timestep_safety, Range{0, 1, false, true});
   n.density_scale = config.get_double("numerics.density_scale", defaults.density_scale, Range{1, inf, true, false});
   n.neighbour_skin = config.get_double("numerics.neighbour_skin", defaults.neighbour_skin, Range{0, 2, false, true});
+  // Added after artifacts existed: its default is not recorded.
+  using dem::ParticleOrder;
+  n.particle_order = *dem::particle_order_named(config.get_choice(
+      "numerics.particle_order",
+      {dem::particle_order_name(ParticleOrder::z_curve), dem::particle_order_name(ParticleOrder::slabs)},
+      /*omit_default=*/true));
   dem::validate(n);
   return n;
 }

@@ -16,7 +16,8 @@ namespace triax::io {
 dem::Material read_material(Config& config);
 
 // numerics.timestep_safety (0.2, (0, 1]), numerics.density_scale (1,
-// [1, inf)), numerics.neighbour_skin (0.2, (0, 2]).
+// [1, inf)), numerics.neighbour_skin (0.2, (0, 2]), numerics.particle_order
+// (z_curve or slabs: how specimens are numbered, dem/space_order.hpp).
 dem::Numerics read_numerics(Config& config);
 
 }  // namespace triax::io

@@ -123,6 +123,8 @@ void write_state(ArtifactWriter& writer, const std::string& group, const dem::Sy
     write_attribute(g.get(), "timestep_safety", s.numerics.timestep_safety);
     write_attribute(g.get(), "density_scale", s.numerics.density_scale);
     write_attribute(g.get(), "neighbour_skin", s.numerics.neighbour_skin);
+    if (s.numerics.particle_order != dem::Numerics{}.particle_order)
+      write_attribute(g.get(), "particle_order", dem::particle_order_name(s.numerics.particle_order));
   });
 }
 
@@ -190,15 +192,18 @@ class StateReader {
       refuse("attribute " + name + " of " + (prefix_.empty() ? "/" : prefix_) + " is missing: not a specimen state");
     return hdf5::read_double_attribute(group(), name);
   }
-  dem::StiffnessReading stiffness_reading() {
-    if (check(H5Aexists(group(), "stiffness_reading"), "look up attribute stiffness_reading") <= 0)
-      return dem::Material{}.stiffness_reading;
-    const std::string name = hdf5::read_string_attribute(group(), "stiffness_reading");
-    const auto reading = dem::stiffness_reading_named(name);
-    if (!reading)
-      refuse("attribute stiffness_reading of " + (prefix_.empty() ? std::string("/") : prefix_) + " is '" + name +
-             "'; expected ball_property or contact_property");
-    return *reading;
+  // A string attribute naming one of an enum's values (`named` parses
+  // it), `fallback` when absent: a starred item added after states existed.
+  template <class Enum>
+  Enum named_attribute(const std::string& name, Enum fallback, std::optional<Enum> (*named)(const std::string&),
+                       const std::string& expected) {
+    if (check(H5Aexists(group(), name.c_str()), "look up attribute " + name) <= 0) return fallback;
+    const std::string value = hdf5::read_string_attribute(group(), name);
+    const std::optional<Enum> parsed = named(value);
+    if (!parsed)
+      refuse("attribute " + name + " of " + (prefix_.empty() ? std::string("/") : prefix_) + " is '" + value +
+             "'; expected " + expected);
+    return *parsed;
   }
   double attribute(const std::string& name, double fallback) {
     return check(H5Aexists(group(), name.c_str()), "look up attribute " + name) > 0
@@ -311,10 +316,13 @@ dem::SystemState read_state_from(StateReader& in) {
   s.material.stiffness_per_radius = in.attribute("stiffness_per_radius", material.stiffness_per_radius);
   s.material.wall_stiffness = in.attribute("wall_stiffness", material.wall_stiffness);
   s.material.damping = in.attribute("damping", material.damping);
-  s.material.stiffness_reading = in.stiffness_reading();
+  s.material.stiffness_reading = in.named_attribute("stiffness_reading", dem::Material{}.stiffness_reading,
+                                                    dem::stiffness_reading_named, "ball_property or contact_property");
   s.numerics.timestep_safety = in.attribute("timestep_safety", numerics.timestep_safety);
   s.numerics.density_scale = in.attribute("density_scale", numerics.density_scale);
   s.numerics.neighbour_skin = in.attribute("neighbour_skin", numerics.neighbour_skin);
+  s.numerics.particle_order =
+      in.named_attribute("particle_order", numerics.particle_order, dem::particle_order_named, "z_curve or slabs");
   s.time = in.attribute("time", 0.0);
   if (check(H5Aexists(in.group(), "step"), "look up attribute step") > 0)
     s.step = hdf5::read_uint64_attribute(in.group(), "step");

@@ -31,7 +31,8 @@
 //   step * (uint64), density * (kg/m^3), stiffness_per_radius * (N/m per m),
 //   wall_stiffness * (N/m), damping * (1), timestep_safety * (1),
 //   density_scale * (1), neighbour_skin * (fraction of the smallest radius),
-//   stiffness_reading * (string; written only when "contact_property").
+//   stiffness_reading * (string; written only when "contact_property"),
+//   particle_order * (string; written only when "slabs").
 // The starred items are triax's additions. read_state requires the rest
 // and defaults a missing starred item (0, servo off, dem::Material and
 // dem::Numerics defaults; normal_force = stress * area), so that a state

@@ -212,7 +212,7 @@ double pack_memory_estimate(std::int64_t particles) {
   return 2048.0 * static_cast<double>(particles) + 64.0 * 1024 * 1024;
 }
 
-PlacedSpecimen place_random(const SpecimenSpec& s, const PlacementProgress& progress) {
+PlacedSpecimen place_random(const SpecimenSpec& s, const PlacementProgress& progress, dem::ParticleOrder order) {
   PlacedSpecimen out;
   out.counts = particle_counts(s);
   const SpecimenRadii radii = draw_radii(s, out.counts);
@@ -254,10 +254,11 @@ PlacedSpecimen place_random(const SpecimenSpec& s, const PlacementProgress& prog
   place(radii.coarse, dem::Fraction::coarse);
   place(radii.fine, dem::Fraction::fine);
   if (progress) progress(total, total);
-  // Numbered along a Z-order curve (dem/space_order.hpp: measured on 10^4
-  // packed spheres, 1.13x on one thread and 1.9x on two against random
-  // numbering), the ids this order: the numbering of the pack's states.
-  out.particles = dem::reordered(out.particles, dem::spatial_order(out.particles, 2 * r_max));
+  // Numbered along a space-filling curve, by default a Z-order one
+  // (dem/space_order.hpp: measured on 10^4 packed spheres, 1.13x on one
+  // thread and 1.9x on two against random numbering), the ids this order:
+  // the numbering of the pack's states.
+  out.particles = dem::reordered(out.particles, dem::spatial_order(out.particles, 2 * r_max, false, order));
   std::iota(out.particles.id.begin(), out.particles.id.end(), std::int64_t{0});
   return out;
 }

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "dem/material.hpp"
 #include "dem/particles.hpp"
 #include "dem/walls.hpp"
 
@@ -68,8 +69,9 @@ using PlacementProgress = std::function<void(std::int64_t placed, std::int64_t t
 inline constexpr std::int64_t kPlacementReport = 1 << 16;
 
 // Random sequential placement without overlap (deterministic in the seed),
-// numbered in space order (below).
-PlacedSpecimen place_random(const SpecimenSpec& spec, const PlacementProgress& progress = {});
+// numbered in space order (dem/space_order.hpp), along `order`.
+PlacedSpecimen place_random(const SpecimenSpec& spec, const PlacementProgress& progress = {},
+                            dem::ParticleOrder order = dem::ParticleOrder::z_curve);
 
 // An upper estimate of a pack's memory for `particles` spheres, bytes:
 // measured 1.1 KiB per particle (16,474, f_c 5 %) and 1.8 KiB (14,169 equal

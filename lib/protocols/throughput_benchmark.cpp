@@ -79,7 +79,7 @@ SpecimenSpec benchmark_mixture(const std::string& mixture, std::int64_t particle
 // study packs.
 dem::System placed_frictionless(const std::string& mixture, std::int64_t particles, std::uint64_t seed,
                                 const dem::Material& material, const dem::Numerics& numerics) {
-  const PlacedSpecimen placed = place_random(benchmark_mixture(mixture, particles, seed));
+  const PlacedSpecimen placed = place_random(benchmark_mixture(mixture, particles, seed), {}, numerics.particle_order);
   dem::Material frictionless = material;
   frictionless.friction = 0.0;
   return dem::System(placed.particles, placed.walls, frictionless, numerics);

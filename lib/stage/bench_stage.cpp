@@ -66,7 +66,7 @@ int run_bench_stage(const BenchOptions& options) {
     walls = parse_box(*options.box);
     if (!options.keep_file_order && ps.size() > 0) {
       const double r_max = *std::max_element(ps.radius.begin(), ps.radius.end());
-      ps = dem::reordered(ps, dem::spatial_order(ps, 2 * r_max, /*ties_by_position=*/true));
+      ps = dem::reordered(ps, dem::spatial_order(ps, 2 * r_max, /*ties_by_position=*/true, numerics.particle_order));
     }
   } else {
     const auto packed =

@@ -135,15 +135,16 @@ PackInput read_pack_input(io::Config& config) {
   return in;
 }
 
-// The order the imported spheres are stepped in: along a Z-order curve, as
-// placed specimens are (a file's own order can make two threads slower than
-// one: issue 14's measurement); entry k is the file row of particle k. A
+// The order the imported spheres are stepped in: along the curve that
+// numerics.particle_order names, as placed specimens are (a file's own
+// order can make two threads slower than one: issue 14's measurement);
+// entry k is the file row of particle k. A
 // pure function of the spheres, not of their order in the file (ties go by
 // position), so a shuffled file packs to the same bits, and a resumed run
 // finds the same order.
-std::vector<std::size_t> import_order(const dem::ParticleSet& file_order) {
+std::vector<std::size_t> import_order(const dem::ParticleSet& file_order, dem::ParticleOrder curve) {
   const double r_max = *std::max_element(file_order.radius.begin(), file_order.radius.end());
-  return dem::spatial_order(file_order, 2 * r_max, /*ties_by_position=*/true);
+  return dem::spatial_order(file_order, 2 * r_max, /*ties_by_position=*/true, curve);
 }
 
 // The imported spheres (in import_order) between walls at their bounding
@@ -170,7 +171,7 @@ dem::SystemState imported_specimen(const std::string& path, double max_overlap, 
   }
   dem::SystemState state;
   state.walls = protocols::bounding_box_walls(particles);
-  state.particles = dem::reordered(particles, import_order(particles));
+  state.particles = dem::reordered(particles, import_order(particles, numerics.particle_order));
   state.material = material;
   state.numerics = numerics;
   return state;
@@ -214,7 +215,7 @@ dem::SystemState placed_specimen(const protocols::SpecimenSpec& spec, const dem:
                  static_cast<long long>(placed), static_cast<long long>(total), 100.0 * placed / total,
                  format_duration(std::chrono::duration<double>(now - started).count()).c_str());
   };
-  protocols::PlacedSpecimen placed = protocols::place_random(spec, progress);
+  protocols::PlacedSpecimen placed = protocols::place_random(spec, progress, numerics.particle_order);
   dem::SystemState state;
   state.particles = std::move(placed.particles);
   state.walls = placed.walls;
@@ -362,7 +363,8 @@ void write_pack_artifact(const std::string& out, const io::Provenance& provenanc
   if (input.import_csv) {
     // The user's numbering survives the reordering: particle k was row
     // import_row[k] (0-based, header not counted) of the file.
-    const std::vector<std::size_t> order = import_order(io::read_sphere_csv(*input.import_csv));
+    const std::vector<std::size_t> order =
+        import_order(io::read_sphere_csv(*input.import_csv), system.numerics().particle_order);
     writer.write_int32s("/particles/import_row", {order.size()}, std::vector<std::int32_t>(order.begin(), order.end()),
                         "1");
   }

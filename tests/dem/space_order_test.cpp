@@ -69,6 +69,39 @@ std::vector<char> bytes(const SystemState& s) {
   return out;
 }
 
+// Pressed spheres in a box nx x ny x nz lattice sites, in a random order.
+ParticleSet shuffled_box(int nx, int ny, int nz, std::uint64_t seed) {
+  const double r = testing::kCoarseRadius, spacing = 1.98 * r;
+  ParticleSet lattice;
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) lattice.add(Vec3(x, y, z) * spacing + Vec3::Constant(r), r, Fraction::coarse);
+  return reordered(lattice, random_permutation(lattice.size(), seed));
+}
+
+TEST(SpaceOrder, SlabsGoAcrossTheLongestAxisAndACutCrossesFewerPairs) {
+  const double r = testing::kCoarseRadius, cell = 2.2 * r;
+  // Longest along y: the slabs go across y.
+  const ParticleSet box = shuffled_box(12, 30, 12, 3);
+  const ParticleSet slabs = reordered(box, spatial_order(box, cell, true, ParticleOrder::slabs));
+  const ParticleSet z = reordered(box, spatial_order(box, cell, true, ParticleOrder::z_curve));
+  const double y0 = std::min_element(slabs.position.begin(), slabs.position.end(),
+                                     [](const Vec3& a, const Vec3& b) { return a.y() < b.y(); })
+                        ->y();
+  for (std::size_t k = 1; k < slabs.size(); ++k)
+    ASSERT_LE(std::floor((slabs.position[k - 1].y() - y0) / cell), std::floor((slabs.position[k].y() - y0) / cell))
+        << "particle " << k;
+  // A function of the positions alone: another shuffle, the same order.
+  const ParticleSet again = shuffled_box(12, 30, 12, 4);
+  EXPECT_EQ(reordered(again, spatial_order(again, cell, true, ParticleOrder::slabs)).position, slabs.position);
+  // A cut through the numbering crosses fewer overlapping pairs (the gap
+  // summed over the pairs is their count over every cut).
+  const auto gap = [](const ParticleSet& ps) {
+    return overlapping_pair_gap(ps, find_pairs_brute_force(ps.position, ps.radius, 0.0));
+  };
+  EXPECT_LT(gap(slabs), 0.8 * gap(z)) << gap(slabs) << " against " << gap(z);
+}
+
 TEST(SpaceOrder, ReorderingAStateAndBackGivesItsBits) {
   System s(pressed_lattice(6, /*shuffled=*/true));
   s.run(50);  // contacts with history
@@ -209,6 +242,21 @@ TEST(Renumbering, OneAndTwoThreadsAndARestartGiveTheSameBits) {
     resumed.run(steps - at);
     EXPECT_EQ(bytes(resumed.state()), one) << "restarted at step " << at;
   }
+}
+
+TEST(Renumbering, ASystemRenumbersAlongItsOwnOrder) {
+  SystemState state = pressed_lattice(kSide, /*shuffled=*/true);
+  state.numerics.particle_order = ParticleOrder::slabs;
+  System s(state);
+  s.run(kRenumberCheckSteps + 1);
+  ASSERT_EQ(s.renumberings(), 1u);
+  // Numbered along the slabs: that order of its particles is the identity.
+  const std::vector<double>& radius = s.particles().radius;
+  const double r_max = *std::max_element(radius.begin(), radius.end());
+  const std::vector<std::size_t> order = spatial_order(s.particles(), 2 * r_max, true, ParticleOrder::slabs);
+  std::vector<std::size_t> identity(order.size());
+  std::iota(identity.begin(), identity.end(), std::size_t{0});
+  EXPECT_EQ(order, identity);
 }
 
 }  // namespace

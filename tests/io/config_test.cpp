@@ -311,6 +311,20 @@ TEST(EngineConfigTest, StiffnessReadingIsAChoiceRecordedWhenNotTheDefault) {
             "--set: material.stiffness_reading = contact is not one of ball_property, contact_property");
 }
 
+TEST(EngineConfigTest, ParticleOrderIsAChoiceRecordedWhenNotTheDefault) {
+  Config plain;
+  EXPECT_EQ(read_numerics(plain).particle_order, dem::ParticleOrder::z_curve);
+  EXPECT_EQ(plain.resolved_yaml().find("particle_order"), std::string::npos);  // added later: unrecorded
+  Config config;
+  config.set("numerics.particle_order=slabs");
+  EXPECT_EQ(read_numerics(config).particle_order, dem::ParticleOrder::slabs);
+  EXPECT_NE(config.resolved_yaml().find("particle_order: \"slabs\"\n"), std::string::npos);
+  Config bad;
+  bad.set("numerics.particle_order=hilbert");
+  EXPECT_EQ(error_of([&] { read_numerics(bad); }),
+            "--set: numerics.particle_order = hilbert is not one of z_curve, slabs");
+}
+
 TEST(EngineConfigTest, RangesMatchTheEngineValidation) {
   // Each value is just outside the range dem::validate() enforces.
   const std::vector<std::pair<std::string, std::string>> refused = {

@@ -427,6 +427,19 @@ TEST_F(StateFileTest, PublicTableAloneIsReadWithDefaults) {
   EXPECT_NO_THROW(dem::System{back});
 }
 
+TEST_F(StateFileTest, ParticleOrderIsWrittenOnlyWhenNotTheDefault) {
+  dem::System system = random_system(6);
+  dem::SystemState state = system.state();
+  const std::string z = file("z.h5"), slabs = file("slabs.h5");
+  write_state_file(z, state);
+  EXPECT_FALSE(has_attribute(z, "/", "particle_order"));  // the bytes of states made before it
+  EXPECT_EQ(read_state(z).numerics.particle_order, dem::ParticleOrder::z_curve);
+  state.numerics.particle_order = dem::ParticleOrder::slabs;
+  write_state_file(slabs, state);
+  EXPECT_EQ(read_string_attribute(slabs, "/", "particle_order"), "slabs");
+  EXPECT_EQ(read_state(slabs).numerics.particle_order, dem::ParticleOrder::slabs);
+}
+
 TEST_F(StateFileTest, StiffnessReadingIsWrittenOnlyWhenNotTheDefault) {
   dem::System system = random_system(5);
   dem::SystemState state = system.state();
