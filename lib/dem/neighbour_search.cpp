@@ -255,12 +255,17 @@ void NeighbourSearch::find(const std::vector<Vec3>& position, const std::vector<
              found[t].pairs, counters[t]);
       }
     }
-#pragma omp single
+    // On the master: memory another thread allocates stays in its own
+    // malloc arena when freed, and the pairs' storage travels between the
+    // search and the contact list, so a worker's resize left a second copy
+    // behind (binary 160k on two threads: 141 -> 146-150 MiB peak).
+#pragma omp master
     {
       std::size_t total = 0;
       for (const FoundPairs& part : found) total += part.pairs.size();
       out.resize(total);
     }
+#pragma omp barrier
     sort_pairs(found, static_cast<std::int64_t>(count), b.row_start, b.row_fill, out);
   }
   if (stats) {
