@@ -11,9 +11,6 @@ namespace {
 
 bool key_less(const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); }
 
-// Below this many pairs a team costs more than it saves.
-constexpr std::int64_t kParallelMinimumPairs = 4096;
-
 }  // namespace
 
 void ContactList::rebuild(std::vector<Pair>& new_pairs, std::size_t particle_count, int threads) {

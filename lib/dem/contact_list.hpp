@@ -16,6 +16,10 @@ namespace triax::dem {
 // pointers (after a store through a char the compiler reloads them all).
 enum class Touching : bool { no = false, yes = true };
 
+// Below this many pairs a team costs more than it saves (a rebuild's
+// passes over the pairs, share_plan's boundary search).
+inline constexpr std::int64_t kParallelMinimumPairs = 4096;
+
 class ContactList {
  public:
   // Replace the candidates by new_pairs (sorted by (i, j)), keeping the

@@ -7,9 +7,6 @@
 namespace triax::dem {
 namespace {
 
-// Below this many pairs a team costs more than it saves.
-constexpr std::int64_t kParallelMinimumPairs = 4096;
-
 // The work of particles [0, p): their rows and themselves.
 std::int64_t work_before(const ContactList& c, std::int64_t p) {
   return StepWork::own_pair * c.first_as_i[p] + StepWork::particle * p;

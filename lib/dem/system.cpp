@@ -190,6 +190,11 @@ void System::stop_motion() {
   plan_ = SharePlan{};  // the next step plans again and copies the ghosts anew
 }
 
+int System::team_size() const {
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  return n >= parallel_minimum.load(std::memory_order_relaxed) ? omp_get_max_threads() : 1;
+}
+
 bool System::skin_used_up() const {
   // A pair closes by at most twice a particle's travel, a particle-wall gap
   // by a particle's travel plus the wall's.
@@ -206,7 +211,7 @@ void System::rebuild_neighbours() {
   // The rest on the step's team too: serial, it was a quarter of a
   // rebuild on two threads (binary 20k, pack: 1.5 of 7 ms).
   const auto n = static_cast<std::int64_t>(particles_.size());
-  const int threads = n >= parallel_minimum.load(std::memory_order_relaxed) ? omp_get_max_threads() : 1;
+  const int threads = team_size();
   contacts_.rebuild(found_pairs_, particles_.size(), threads);
   contacts_.set_normal_stiffness(stiffness_, material_.stiffness_reading, threads);
   // The pair loop's pre-test where most candidates stay apart (it changes
@@ -683,8 +688,7 @@ template <bool Frictionless>
 void System::advance_particles() {
   // Measured busy time over this many steps recuts the shares.
   constexpr int kBalanceWindow = 64;
-  const auto n = static_cast<std::int64_t>(particles_.size());
-  const int threads = n >= parallel_minimum.load(std::memory_order_relaxed) ? omp_get_max_threads() : 1;
+  const int threads = team_size();
   if (plan_.shares() != threads) plan_shares_for(threads);
   const std::int64_t* share = plan_.first_particle.data();
   double max_speed2 = 0.0;

@@ -113,6 +113,8 @@ class System {
   void validate_geometry() const;
   void derive_particle_properties();
   bool skin_used_up() const;
+  // The threads a step and a rebuild run on (parallel_minimum_particles).
+  int team_size() const;
   void rebuild_neighbours();
   // Renumbering (above): the test, and the renumbering itself.
   void renumber_if_decayed();
