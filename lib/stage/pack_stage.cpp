@@ -138,10 +138,9 @@ PackInput read_pack_input(io::Config& config) {
 // The order the imported spheres are stepped in: along the curve that
 // numerics.particle_order names, as placed specimens are (a file's own
 // order can make two threads slower than one: issue 14's measurement);
-// entry k is the file row of particle k. A
-// pure function of the spheres, not of their order in the file (ties go by
-// position), so a shuffled file packs to the same bits, and a resumed run
-// finds the same order.
+// entry k is the file row of particle k. A pure function of the spheres,
+// not of their order in the file (ties go by position), so a shuffled file
+// packs to the same bits, and a resumed run finds the same order.
 std::vector<std::size_t> import_order(const dem::ParticleSet& file_order, dem::ParticleOrder curve) {
   const double r_max = *std::max_element(file_order.radius.begin(), file_order.radius.end());
   return dem::spatial_order(file_order, 2 * r_max, /*ties_by_position=*/true, curve);
